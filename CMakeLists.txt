@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(stigmergy VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(STIGMERGY_WERROR "Treat warnings as errors" OFF)
+option(STIGMERGY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
+option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+# Flags every target of ours shares. -ffp-contract=off: no fused multiply-add, so that Debug, Release
+# and any -march give the same bits (a determinism requirement, see docs/model.md).
+add_library(stigmergy_flags INTERFACE)
+target_compile_options(stigmergy_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -ffp-contract=off)
+if(STIGMERGY_WERROR)
+  target_compile_options(stigmergy_flags INTERFACE -Werror)
+endif()
+if(STIGMERGY_SANITIZE)
+  target_compile_options(stigmergy_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  target_link_options(stigmergy_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES})
+target_include_directories(stigmergy_core PUBLIC include PRIVATE src)
+target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
+add_executable(stigmergy ${STIGMERGY_APP_SOURCES})
+target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
+set_target_properties(stigmergy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(STIGMERGY_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB STIGMERGY_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(stigmergy_tests ${STIGMERGY_TEST_SOURCES})
+  target_include_directories(stigmergy_tests PRIVATE src tests)
+  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
+  add_dependencies(stigmergy_tests stigmergy)
+  gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600)
+endif()
+
+if(STIGMERGY_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB STIGMERGY_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  if(STIGMERGY_BENCH_SOURCES)
+    add_executable(stigmergy_bench ${STIGMERGY_BENCH_SOURCES})
+    target_link_libraries(stigmergy_bench PRIVATE stigmergy_core benchmark::benchmark)
+  endif()
+endif()

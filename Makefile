@@ -1,0 +1,31 @@
+# The commands users run. CMake presets do the real work (CMakePresets.json).
+PRESET ?= release
+JOBS   ?= 2
+BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,$(if $(filter debug,$(PRESET)),build-debug,build))
+
+.PHONY: deps configure build test run bench sanitize clean
+
+deps:
+	@scripts/install-deps.sh
+
+configure: deps
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	@cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	@ctest --preset $(PRESET) -j $(JOBS)
+
+run: build
+	./$(BUILD_DIR)/stigmergy run --scenario data/scenarios/paper.toml --controller random --seed 1 --out results/run
+
+bench: build
+	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	./$(BUILD_DIR)/stigmergy bench --controller random --robots 2
+
+sanitize:
+	@$(MAKE) test PRESET=sanitize
+
+clean:
+	rm -rf build build-debug build-sanitize

@@ -1,0 +1,34 @@
+// The subcommands of the command line, one file each; main.cpp only wires them.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "stigmergy/scenario.hpp"
+
+namespace stigmergy::cli {
+
+using Action = std::function<int()>;
+
+Action add_run_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
+
+// Options that shape a scenario, shared by the subcommands: the file first, then the overrides.
+struct ScenarioOptions {
+  std::string scenario_file;
+  std::optional<std::string> controller;
+  std::optional<int> robots;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> max_minutes;
+  std::string network_file;
+
+  void add_to(CLI::App& app, bool with_seed_and_cap = true);
+  // Loads, applies the overrides, validates; throws InputError naming the option or key at fault.
+  Scenario build() const;
+};
+
+}  // namespace stigmergy::cli

@@ -1,0 +1,50 @@
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "stigmergy/controller.hpp"
+#include "stigmergy/error.hpp"
+
+namespace stigmergy::cli {
+
+void ScenarioOptions::add_to(CLI::App& app, bool with_seed_and_cap) {
+  app.add_option("--scenario", scenario_file, "Scenario file (TOML); default: the paper's scenario")
+      ->type_name("FILE");
+  app.add_option("--controller", controller, "Controller: random, rules or immune (overrides the file)")
+      ->type_name("NAME");
+  app.add_option("--robots", robots, "Number of robots (overrides the file)")->type_name("N");
+  app.add_option("--network", network_file, "Immune network file (TOML) for --controller immune")
+      ->type_name("FILE");
+  if (with_seed_and_cap) {
+    app.add_option("--seed", seed, "Base seed of every random draw (overrides the file)")->type_name("S");
+    app.add_option("--max-minutes", max_minutes, "Cap on simulated minutes; a run reaching it is censored")
+        ->type_name("M");
+  }
+}
+
+Scenario ScenarioOptions::build() const {
+  Scenario s = scenario_file.empty() ? paper_scenario() : load_scenario(scenario_file);
+  if (controller) {
+    s.controller = *controller;
+    if (!is_controller(s.controller))
+      throw InputError(Problem{"--controller", "", s.controller,
+                               fmt::format("one of {}", fmt::join(controller_names(), ", "))});
+  }
+  if (robots) s.robots.count = *robots;
+  if (seed) s.seed = *seed;
+  if (max_minutes) s.measure.max_minutes = *max_minutes;
+  if (!network_file.empty()) s.network = load_network(network_file);
+  // Overrides are named by their option when they are at fault.
+  try {
+    validate(s);
+  } catch (const InputError& e) {
+    std::vector<Problem> problems = e.problems();
+    for (Problem& p : problems) {
+      if (p.key == "robots.count" && robots) p.where = "--robots";
+      if (p.key == "measure.max_minutes" && max_minutes) p.where = "--max-minutes";
+    }
+    throw InputError(problems);
+  }
+  return s;
+}
+
+}  // namespace stigmergy::cli

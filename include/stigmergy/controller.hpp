@@ -1,0 +1,69 @@
+// The controller interface: a controller sees only its own robot's readings, never the world (ARGoS style).
+// It is called at every decision (every decision_period_s) and leaves a Command that the low-level
+// tracking controller (Kanayama et al. 1990) follows until the next decision.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stigmergy/rng.hpp"
+#include "stigmergy/scenario.hpp"
+
+namespace stigmergy {
+
+// What the robot's own sensors report at a decision (paper section 2).
+struct Readings {
+  double time_s = 0.0;
+  Pose pose;  // the robot's own odometry: anchors the tracking reference
+  std::array<bool, kSectors> obstacle{};          // O_i: IR detector i sees a wall or robot
+  std::array<double, kSectors> concentration{};   // D_i = N_i / n (eq. 1)
+  bool holding = false;       // microswitch state: one puck in the gripper
+  bool backup_ended = false;  // first decision after Rule 2's back-up
+};
+
+enum class Motion {
+  kTrack,    // follow a straight reference line at v_r (Kanayama tracking)
+  kTurn,     // turn on the spot at turn_rate_radps, for turn_left_rad (infinite: until changed)
+  kReverse,  // straight back at -v_r, open loop (Rule 2's back-up)
+  kStop,
+};
+
+// The reference the low-level controller follows; the motion stage updates turn_left_rad.
+struct Command {
+  Motion motion = Motion::kStop;
+  // kTrack: a cart leaving (x0, y0) at time t0 along heading (SPEC 5).
+  double x0_m = 0.0, y0_m = 0.0, t0_s = 0.0;
+  double heading_rad = 0.0, cos_heading = 1.0, sin_heading = 0.0;
+  // kTurn
+  double turn_rate_radps = 0.0;
+  double turn_left_rad = 0.0;
+  // Rule 5 outranks Rule 2: the gripper's microswitch may drop only when the controller allows it.
+  bool drop_allowed = true;
+};
+
+// Builders of the three references a behaviour uses.
+Command track_from(const Pose& pose, double heading_rad, double time_s);
+Command turn_on_spot(double rate_radps, double angle_rad);  // angle_rad <= 0 or inf: until changed
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Which senses the controller uses: the world computes only those (the random walk has no detectors
+  // for puck concentration).
+  virtual bool uses_concentration() const { return true; }
+  // One decision: read, update internal state, and set or keep `command`.
+  virtual void decide(const Readings& readings, Rng& rng, Command& command) = 0;
+};
+
+using ControllerFactory = std::function<std::unique_ptr<Controller>(const Scenario&)>;
+
+// Registry of controllers by the name used in scenario files and on the command line (habit 5).
+void register_controller(const std::string& name, ControllerFactory factory);
+std::unique_ptr<Controller> make_controller(const Scenario& scenario);  // by scenario.controller
+std::vector<std::string> controller_names();
+bool is_controller(const std::string& name);
+
+}  // namespace stigmergy

@@ -1,0 +1,48 @@
+// One run of an experiment: the world stepped until one cluster or the cap, recorded every minute.
+// Like ARGoS's loop functions, this owns the measurement; controllers never see it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "stigmergy/clusters.hpp"
+#include "stigmergy/world.hpp"
+
+namespace stigmergy {
+
+struct MinuteRecord {
+  int minute = 0;
+  int clusters = 0;
+  int largest_cluster = 0;
+};
+
+struct RunOptions {
+  std::uint64_t run = 0;  // the run number: with scenario.seed it derives every generator
+  // Called at minute 0 and at every record, after the count (pucks.csv, snapshots, replays).
+  std::function<void(const World&, const MinuteRecord&)> on_record;
+};
+
+struct RunResult {
+  std::vector<MinuteRecord> minutes;
+  std::optional<int> minutes_to_single_cluster;  // empty: censored at the cap
+  Counters counters;
+  std::int64_t steps = 0;
+  double simulated_s = 0.0;
+};
+
+RunResult run_experiment(const Scenario& s, const RunOptions& options = {});
+
+}  // namespace stigmergy
+
+namespace stigmergy {
+
+// The same densities with more robots: arena area and puck count scaled by robots / base.robots.count
+// (for benchmarks of how the cost per robot grows).
+Scenario scale_to_robots(const Scenario& base, int robots);
+
+// Simulated robot-seconds per wall-clock second of `sim_seconds` of stepping (SPEC 8), one measurement.
+double measure_speed(const Scenario& s, double sim_seconds, std::uint64_t run = 0);
+
+}  // namespace stigmergy

@@ -1,0 +1,30 @@
+// Output files: CSV and JSON, written atomically (a temporary file, then rename), so that a killed program
+// never leaves a half-written file behind.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "stigmergy/experiment.hpp"
+
+namespace stigmergy {
+
+// Every parameter of a scenario (and its network), as run.json echoes it.
+nlohmann::ordered_json to_json(const Scenario& s);
+nlohmann::ordered_json to_json(const Network& n);
+
+std::string minutes_csv(const std::vector<MinuteRecord>& minutes);
+
+// pucks.csv rows for one record: minute,puck,x_m,y_m,held_by.
+void append_pucks_csv(std::string& out, const World& w, int minute);
+inline constexpr const char* kPucksCsvHeader = "minute,puck,x_m,y_m,held_by\n";
+
+// Creates the directory if needed; throws InputError when it cannot be made or written.
+void prepare_output_dir(const std::string& dir);
+
+// Writes `content` to `path` through `path.tmp` and a rename.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace stigmergy

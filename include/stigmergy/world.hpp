@@ -1,0 +1,94 @@
+// The world: all mutable state of one run (poses, pucks, grippers, generators, counters).
+// The scenario stays const; every simulation function is (const Scenario&, World&) or reads a const World.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "stigmergy/controller.hpp"
+#include "stigmergy/rng.hpp"
+#include "stigmergy/scenario.hpp"
+
+namespace stigmergy {
+
+inline constexpr int kFloor = -1;  // puck holder value: on the floor
+
+// A uniform grid of cells over the arena, holding items in intrusive singly linked lists, so that inserting,
+// removing and querying never allocate (no allocation inside step()).
+struct CellGrid {
+  double cell_m = 1.0;
+  int cols = 1, rows = 1;
+  std::vector<int> head;  // per cell: first item or -1
+  std::vector<int> next;  // per item: next item in its cell or -1
+  std::vector<int> cell_of;  // per item: its cell or -1 when absent
+
+  void reset(double width_m, double height_m, double cell_m, int items);
+  int cell_index(double x_m, double y_m) const;
+  void insert(int item, double x_m, double y_m);
+  void remove(int item);
+  void clear();
+};
+
+// Constants derived once from the scenario (like MuJoCo's compiled model); never changed by step().
+struct Derived {
+  int steps_per_decision = 10;
+  int steps_per_record = 6000;
+  int backup_steps = 100;                      // Rule 2's back-up, in physics steps
+  double ir_reach_m = 0.108;                   // R + ir_range: sector radius from the centre
+  std::array<double, kSectors> sector_lo_x{}, sector_lo_y{};  // sector edges in the robot frame
+  std::array<double, kSectors> sector_hi_x{}, sector_hi_y{};
+  double scoop_reach_m = 0.051;                // R + r_puck: scoop centre ahead of the robot centre
+  double scoop_tolerance2 = 0.0;               // squared
+  double microswitch_reach2 = 0.0;             // squared (2 r + tolerance)^2
+  double cluster_distance2 = 0.0;              // squared
+};
+
+// One robot's state. The hot pose fields come first; the per-robot controller and generator follow.
+struct Robot {
+  double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
+  double cos_theta = 1.0, sin_theta = 0.0;  // of theta_rad, kept in step with it
+  double v_mps = 0.0, omega_radps = 0.0;    // the last applied command (after wheel saturation)
+  int held_puck = -1;
+  int backup_steps_left = 0;  // Rule 2: physics steps of the back-up still to go
+  bool backup_ended = false;
+  Command command;
+  Readings readings;
+  std::unique_ptr<Controller> controller;
+  Rng rng;
+};
+
+struct Counters {
+  std::int64_t pickups = 0;
+  std::int64_t drops = 0;
+  std::int64_t wall_contacts = 0;
+  std::int64_t robot_contacts = 0;
+};
+
+struct World {
+  std::int64_t step = 0;
+  double time_s = 0.0;
+  Derived derived;
+  std::vector<Robot> robots;
+  // Pucks as structure of arrays: the detectors and the cluster count sweep x and y alone.
+  std::vector<double> puck_x, puck_y;
+  std::vector<int> puck_holder;  // robot index or kFloor
+  CellGrid puck_grid;            // floor pucks only: scoop, microswitch, clusters
+  CellGrid robot_grid;           // robots: IR sensing and contacts
+  Counters counters;
+};
+
+// A world at time 0: pucks laid out, robots at their poses with fresh controllers and generators derived
+// from (scenario.seed, run). Throws InputError if the layout or the robots cannot be placed.
+World make_world(const Scenario& scenario, std::uint64_t run = 0);
+
+Derived derive(const Scenario& scenario);
+
+// The scoop centre g of a robot: R + r_puck ahead of its centre (SPEC 2).
+inline void gripper_point(const Derived& d, const Robot& r, double& gx, double& gy) {
+  gx = r.x_m + d.scoop_reach_m * r.cos_theta;
+  gy = r.y_m + d.scoop_reach_m * r.sin_theta;
+}
+
+}  // namespace stigmergy

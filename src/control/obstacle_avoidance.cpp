@@ -1,0 +1,46 @@
+#include "control/obstacle_avoidance.hpp"
+
+#include <numbers>
+
+namespace stigmergy {
+
+ObstacleAvoidance::ObstacleAvoidance(const BehaviourParams& p)
+    : turn_rate_radps_(p.turn_rate_radps), extra_turn_max_rad_(p.extra_turn_max_deg * std::numbers::pi / 180.0) {}
+
+bool ObstacleAvoidance::update(const Readings& in, Rng& rng, Command& command) {
+  const bool ahead = obstacle_ahead(in);
+  switch (phase_) {
+    case Phase::kIdle: {
+      if (!ahead) return false;
+      // Away from the obstacle: right when it is more to the left, left when more to the right.
+      const int left = in.obstacle[0] + in.obstacle[1], right = in.obstacle[3] + in.obstacle[4];
+      direction_ = left > right ? -1.0 : left < right ? 1.0 : (rng.coin() ? 1.0 : -1.0);
+      command = turn_on_spot(direction_ * turn_rate_radps_, 0.0);
+      phase_ = Phase::kUntilClear;
+      break;
+    }
+    case Phase::kUntilClear:
+      if (!ahead) {
+        const double extra = rng.uniform(0.0, extra_turn_max_rad_);
+        command = turn_on_spot(direction_ * turn_rate_radps_, extra);
+        phase_ = Phase::kExtraTurn;
+      }
+      break;
+    case Phase::kExtraTurn:
+      if (command.turn_left_rad <= 0.0) {
+        phase_ = Phase::kIdle;
+        return update(in, rng, command);  // a new obstacle ahead starts a new avoidance at once
+      }
+      break;
+  }
+  command.drop_allowed = false;  // Rule 5 outranks Rule 2
+  return true;
+}
+
+Command random_turn(const BehaviourParams& p, Rng& rng) {
+  const double side = rng.coin() ? 1.0 : -1.0;
+  const double angle = rng.uniform(0.0, p.extra_turn_max_deg * std::numbers::pi / 180.0);
+  return turn_on_spot(side * p.turn_rate_radps, angle);
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,44 @@
+// The random walk of Beckers, Holland and Deneubourg (1994), the paper's baseline (SPEC 3): Rules 1, 2, 5
+// and "go forward"; no concentration sensing.
+#include "control/controllers.hpp"
+#include "control/obstacle_avoidance.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+class RandomWalk final : public Controller {
+ public:
+  explicit RandomWalk(const Scenario& s) : behaviour_(s.behaviour), avoidance_(s.behaviour) {}
+
+  bool uses_concentration() const override { return false; }
+
+  void decide(const Readings& in, Rng& rng, Command& command) override {
+    if (avoidance_.update(in, rng, command)) {  // Rule 5 first
+      forward_ = false;
+      return;
+    }
+    if (in.backup_ended) {  // after Rule 2's back-up: turn by a random angle
+      command = random_turn(behaviour_, rng);
+      forward_ = false;
+      return;
+    }
+    if (command.motion == Motion::kTurn && command.turn_left_rad > 0.0) return;  // finish the turn
+    if (!forward_) {  // go forward: a straight reference from where the robot now stands
+      command = track_from(in.pose, in.pose.theta_rad, in.time_s);
+      forward_ = true;
+    }
+    command.drop_allowed = true;
+  }
+
+ private:
+  BehaviourParams behaviour_;
+  ObstacleAvoidance avoidance_;
+  bool forward_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> make_random_walk(const Scenario& s) { return std::make_unique<RandomWalk>(s); }
+
+}  // namespace stigmergy

@@ -1,0 +1,30 @@
+// One run: step until one cluster of all pucks or the cap, recording every simulated minute.
+#include "stigmergy/experiment.hpp"
+#include "stigmergy/step.hpp"
+
+namespace stigmergy {
+
+RunResult run_experiment(const Scenario& s, const RunOptions& options) {
+  World w = make_world(s, options.run);
+  RunResult result;
+  const int n = s.pucks.count;
+  for (int minute = 0;; ++minute) {
+    if (minute > 0)
+      for (int k = 0; k < w.derived.steps_per_record; ++k) step(s, w);
+    const ClusterCount c = count_clusters(s, w);
+    const MinuteRecord record{minute, c.clusters, c.largest};
+    result.minutes.push_back(record);
+    if (options.on_record) options.on_record(w, record);
+    if (c.clusters == 1 && c.largest == n) {
+      result.minutes_to_single_cluster = minute;
+      break;
+    }
+    if (minute >= s.measure.max_minutes) break;
+  }
+  result.counters = w.counters;
+  result.steps = w.step;
+  result.simulated_s = w.time_s;
+  return result;
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,123 @@
+#include "stigmergy/outputs.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "stigmergy/error.hpp"
+
+namespace stigmergy {
+
+nlohmann::ordered_json to_json(const Network& n) {
+  nlohmann::ordered_json j;
+  j["name"] = n.name;
+  j["source"] = n.source;
+  j["alpha"] = n.alpha;
+  j["beta"] = n.beta;
+  j["euler_step"] = n.euler_step;
+  j["sub_iterations"] = n.sub_iterations;
+  j["level_min"] = n.level_min;
+  j["level_max"] = n.level_max;
+  j["squash_offset"] = n.squash_offset;
+  j["selection_threshold"] = n.selection_threshold;
+  auto& list = j["antibody"] = nlohmann::ordered_json::array();
+  for (const Antibody& a : n.antibodies) {
+    nlohmann::ordered_json b;
+    b["paratope_type"] = to_string(a.paratope_type);
+    b["paratope"] = a.paratope;
+    b["action"] = to_string(a.action);
+    b["idiotope_type"] = to_string(a.idiotope_type);
+    b["idiotope"] = a.idiotope;
+    b["natural_death"] = a.natural_death;
+    list.push_back(b);
+  }
+  return j;
+}
+
+nlohmann::ordered_json to_json(const Scenario& s) {
+  nlohmann::ordered_json j;
+  j["name"] = s.name;
+  j["source"] = s.source;
+  j["controller"] = s.controller;
+  j["seed"] = s.seed;
+  j["arena"] = {{"width_m", s.arena.width_m}, {"height_m", s.arena.height_m}};
+  j["pucks"] = {{"count", s.pucks.count}, {"radius_m", s.pucks.radius_m}, {"layout", to_string(s.pucks.layout)}};
+  j["robots"] = {{"count", s.robots.count},
+                 {"radius_m", s.robots.radius_m},
+                 {"wheel_base_m", s.robots.wheel_base_m},
+                 {"max_wheel_speed_mps", s.robots.max_wheel_speed_mps},
+                 {"speed_mps", s.robots.speed_mps}};
+  if (!s.robots.initial_poses.empty()) {
+    auto& poses = j["robots"]["pose"] = nlohmann::ordered_json::array();
+    for (const Pose& p : s.robots.initial_poses)
+      poses.push_back({{"x_m", p.x_m}, {"y_m", p.y_m}, {"theta_deg", p.theta_rad * 180.0 / 3.14159265358979323846}});
+  }
+  j["sensors"] = {{"sector_centres_deg", s.sensors.sector_centres_deg},
+                  {"sector_width_deg", s.sensors.sector_width_deg},
+                  {"ir_range_m", s.sensors.ir_range_m}};
+  j["gripper"] = {{"scoop_tolerance_m", s.gripper.scoop_tolerance_m},
+                  {"microswitch_tolerance_m", s.gripper.microswitch_tolerance_m}};
+  j["motion"] = {{"dt_s", s.motion.dt_s},
+                 {"decision_period_s", s.motion.decision_period_s},
+                 {"k_x", s.motion.gains.k_x},
+                 {"k_y", s.motion.gains.k_y},
+                 {"k_theta", s.motion.gains.k_theta},
+                 {"reanchor_distance_m", s.motion.reanchor_distance_m}};
+  j["behaviour"] = {{"turn_rate_radps", s.behaviour.turn_rate_radps},
+                    {"extra_turn_max_deg", s.behaviour.extra_turn_max_deg},
+                    {"backup_s", s.behaviour.backup_s},
+                    {"heading_tolerance_deg", s.behaviour.heading_tolerance_deg},
+                    {"turn_back_deg", s.behaviour.turn_back_deg},
+                    {"reached_heading_rad", s.behaviour.reached_heading_rad}};
+  j["measure"] = {{"cluster_distance_m", s.measure.cluster_distance_m},
+                  {"record_period_s", s.measure.record_period_s},
+                  {"max_minutes", s.measure.max_minutes}};
+  if (s.controller == "immune") j["network"] = to_json(s.network);
+  return j;
+}
+
+std::string minutes_csv(const std::vector<MinuteRecord>& minutes) {
+  std::string out = "minute,clusters,largest_cluster\n";
+  for (const MinuteRecord& m : minutes) out += fmt::format("{},{},{}\n", m.minute, m.clusters, m.largest_cluster);
+  return out;
+}
+
+void append_pucks_csv(std::string& out, const World& w, int minute) {
+  for (std::size_t p = 0; p < w.puck_x.size(); ++p)
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{}\n", minute, p, w.puck_x[p], w.puck_y[p], w.puck_holder[p]);
+}
+
+void prepare_output_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(Problem{"--out", "", dir, "a file is in the way: the output must be a directory"});
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(Problem{"--out", "", dir, fmt::format("cannot create the directory: {}", ec.message())});
+  const fs::path probe = fs::path(dir) / ".stigmergy-write-test";
+  {
+    std::ofstream f(probe);
+    if (!f) throw InputError(Problem{"--out", "", dir, "the directory is not writable"});
+  }
+  fs::remove(probe, ec);
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw InputError(Problem{path, "", "", "cannot be written"});
+  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) {
+    std::remove(tmp.c_str());
+    throw InputError(Problem{path, "", "", "write failed (disk full?)"});
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(Problem{path, "", "", "cannot be renamed into place"});
+  }
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,112 @@
+#include "io/toml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace stigmergy {
+
+std::string where(const std::string& file, const toml::node& node) {
+  const auto& src = node.source();
+  if (src.begin.line == 0) return file;
+  return fmt::format("{}:{}", file, src.begin.line);
+}
+
+std::string show(const toml::node& node) {
+  if (auto v = node.as_floating_point()) return fmt::format("{}", v->get());
+  if (auto v = node.as_integer()) return fmt::format("{}", v->get());
+  if (auto v = node.as_string()) return fmt::format("\"{}\"", v->get());
+  if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (node.is_table()) return "a table";
+  if (node.is_array()) return "an array";
+  return "a date or time";
+}
+
+toml::table parse_toml_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(Problem{path, "", "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"});
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Problem{path, "", "", "cannot be read"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return toml::parse(text.str(), path);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    std::string what(e.description());
+    throw InputError(Problem{fmt::format("{}:{}:{}", path, b.line, b.column), "", "", "TOML syntax error: " + what});
+  }
+}
+
+const toml::node* TomlReader::find(const char* key) {
+  known_.insert(key);
+  return table_.get(key);
+}
+
+void TomlReader::bad(const char* k, const toml::node& node, const std::string& allowed) {
+  problems_.add(key(k), show(node), allowed + fmt::format(" (line {})", node.source().begin.line));
+}
+
+void TomlReader::read(const char* k, double& out) {
+  const toml::node* n = find(k);
+  if (!n) return;
+  if (auto f = n->as_floating_point()) out = f->get();
+  else if (auto i = n->as_integer()) out = static_cast<double>(i->get());
+  else bad(k, *n, "must be a number");
+}
+
+void TomlReader::read(const char* k, int& out) {
+  const toml::node* n = find(k);
+  if (!n) return;
+  auto i = n->as_integer();
+  if (!i) return bad(k, *n, "must be an integer");
+  const std::int64_t v = i->get();
+  if (v < -2147483647LL || v > 2147483647LL) return bad(k, *n, "must be an integer in 32-bit range");
+  out = static_cast<int>(v);
+}
+
+void TomlReader::read(const char* k, std::uint64_t& out) {
+  const toml::node* n = find(k);
+  if (!n) return;
+  auto i = n->as_integer();
+  if (!i || i->get() < 0) return bad(k, *n, "must be a non-negative integer");
+  out = static_cast<std::uint64_t>(i->get());
+}
+
+void TomlReader::read(const char* k, std::string& out) {
+  const toml::node* n = find(k);
+  if (!n) return;
+  if (auto s = n->as_string()) out = s->get();
+  else bad(k, *n, "must be a string");
+}
+
+const toml::table* TomlReader::table(const char* k) {
+  const toml::node* n = find(k);
+  if (!n) return nullptr;
+  if (auto t = n->as_table()) return t;
+  bad(k, *n, "must be a table");
+  return nullptr;
+}
+
+const toml::array* TomlReader::array(const char* k) {
+  const toml::node* n = find(k);
+  if (!n) return nullptr;
+  if (auto a = n->as_array()) return a;
+  bad(k, *n, "must be an array");
+  return nullptr;
+}
+
+void TomlReader::reject_unknown() {
+  for (const auto& [k, node] : table_) {
+    const std::string name(k.str());
+    if (!known_.count(name))
+      problems_.add(key(name.c_str()), show(node),
+                    fmt::format("unknown key (line {})", node.source().begin.line));
+  }
+}
+
+}  // namespace stigmergy

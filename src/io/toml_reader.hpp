@@ -1,0 +1,47 @@
+// Typed reads from a toml++ table that report every problem (file, line, key, value, allowed) and every
+// key that is not known, so that a typo never passes silently.
+#pragma once
+
+#include <set>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "stigmergy/error.hpp"
+
+namespace stigmergy {
+
+class TomlReader {
+ public:
+  TomlReader(const toml::table& table, std::string prefix, ProblemList& problems)
+      : table_(table), prefix_(std::move(prefix)), problems_(problems) {}
+
+  void read(const char* key, double& out);
+  void read(const char* key, int& out);
+  void read(const char* key, std::uint64_t& out);
+  void read(const char* key, std::string& out);
+  // A sub-table, or nullptr when absent (a wrong type is reported).
+  const toml::table* table(const char* key);
+  const toml::array* array(const char* key);
+  // Reports every key of the table that no read() asked for.
+  void reject_unknown();
+  std::string key(const char* k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+  void bad(const char* k, const toml::node& node, const std::string& allowed);
+
+ private:
+  const toml::node* find(const char* key);
+  const toml::table& table_;
+  std::string prefix_;
+  ProblemList& problems_;
+  std::set<std::string> known_;
+};
+
+// "file:line" for a node, for messages.
+std::string where(const std::string& file, const toml::node& node);
+// A short rendering of a node's value for messages.
+std::string show(const toml::node& node);
+
+// Parses a file; a missing file or a syntax error becomes an InputError naming file, line and column.
+toml::table parse_toml_file(const std::string& path);
+
+}  // namespace stigmergy

@@ -1,0 +1,185 @@
+// step(): one physics step, its stages in the order the paper describes a robot's cycle.
+#include "stigmergy/step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "motion/tracking.hpp"
+#include "stigmergy/sensors.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+// Sense and decide, at decisions only (every decision_period_s). While Rule 2's back-up runs, the robot is
+// in an open-loop manoeuvre and its controller is not consulted.
+void sense_and_decide(const Scenario& s, World& w) {
+  const int m = static_cast<int>(w.robots.size());
+  for (int i = 0; i < m; ++i) {
+    Robot& r = w.robots[i];
+    if (r.backup_steps_left > 0) continue;
+    r.readings = read_sensors(s, w, i, r.controller->uses_concentration());
+  }
+  for (Robot& r : w.robots) {
+    if (r.backup_steps_left > 0) continue;
+    r.controller->decide(r.readings, r.rng, r.command);
+    r.backup_ended = false;
+  }
+}
+
+// Kanayama tracking (SPEC 5) or the open-loop manoeuvres, then wheel saturation.
+Velocity track(const Scenario& s, const World& w, Robot& r) {
+  const double v_r = s.robots.speed_mps;
+  const double dt = s.motion.dt_s;
+  Command& c = r.command;
+  Velocity u;
+  switch (c.motion) {
+    case Motion::kTrack: {
+      TrackingError e = tracking_error(r, c, v_r, w.time_s);
+      if (std::abs(e.e_x) > s.motion.reanchor_distance_m) {
+        // The cart has run away from a blocked robot: restart it at the robot (SPEC 5).
+        c.x0_m = r.x_m;
+        c.y0_m = r.y_m;
+        c.t0_s = w.time_s;
+        e = tracking_error(r, c, v_r, w.time_s);
+      }
+      u = kanayama(s.motion.gains, v_r, e);
+      break;
+    }
+    case Motion::kTurn: {
+      u.omega_radps = c.turn_rate_radps;
+      if (std::isfinite(c.turn_left_rad)) {
+        // The last step of a turn is shortened so that the turn ends on its angle exactly.
+        const double step_angle = std::abs(c.turn_rate_radps) * dt;
+        if (c.turn_left_rad < step_angle) u.omega_radps = std::copysign(c.turn_left_rad / dt, c.turn_rate_radps);
+        c.turn_left_rad = std::max(0.0, c.turn_left_rad - std::abs(u.omega_radps) * dt);
+      }
+      break;
+    }
+    case Motion::kReverse:
+      u.v_mps = -v_r;
+      if (--r.backup_steps_left <= 0) {
+        r.backup_steps_left = 0;
+        r.backup_ended = true;
+        c.motion = Motion::kStop;
+      }
+      break;
+    case Motion::kStop:
+      break;
+  }
+  return saturate_wheels(u, s.robots.wheel_base_m, s.robots.max_wheel_speed_mps);
+}
+
+void rebuild_robot_grid(World& w) {
+  w.robot_grid.clear();
+  for (int i = 0; i < static_cast<int>(w.robots.size()); ++i)
+    w.robot_grid.insert(i, w.robots[i].x_m, w.robots[i].y_m);
+}
+
+// Contacts (SPEC 1): penetration is removed along the contact normal, half each between robots; walls
+// last, so that no robot ever ends a step inside a wall. A few passes settle chains of contacts.
+void resolve_contacts(const Scenario& s, World& w) {
+  constexpr int kPasses = 4;
+  const double R = s.robots.radius_m;
+  const double min_d = 2.0 * R, min_d2 = min_d * min_d;
+  const CellGrid& g = w.robot_grid;
+  const int m = static_cast<int>(w.robots.size());
+  for (int pass = 0; pass < kPasses; ++pass) {
+    bool moved = false;
+    for (int i = 0; i < m; ++i) {
+      Robot& a = w.robots[i];
+      const int c = g.cell_of[i];
+      const int cx = c % g.cols, cy = c / g.cols;
+      for (int yy = std::max(0, cy - 1); yy <= std::min(g.rows - 1, cy + 1); ++yy) {
+        for (int xx = std::max(0, cx - 1); xx <= std::min(g.cols - 1, cx + 1); ++xx) {
+          for (int j = g.head[yy * g.cols + xx]; j >= 0; j = g.next[j]) {
+            if (j <= i) continue;
+            Robot& b = w.robots[j];
+            double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 >= min_d2) continue;
+            double d = std::sqrt(d2);
+            if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
+              dx = 1.0;
+              dy = 0.0;
+              d = 1.0;
+            } else {
+              dx /= d;
+              dy /= d;
+            }
+            const double push = 0.5 * (min_d - (d2 == 0.0 ? 0.0 : d)) + 1e-12;
+            a.x_m -= push * dx;
+            a.y_m -= push * dy;
+            b.x_m += push * dx;
+            b.y_m += push * dy;
+            if (pass == 0) ++w.counters.robot_contacts;
+            moved = true;
+          }
+        }
+      }
+    }
+    for (Robot& r : w.robots) {
+      const double x = std::clamp(r.x_m, R, s.arena.width_m - R);
+      const double y = std::clamp(r.y_m, R, s.arena.height_m - R);
+      if (x != r.x_m || y != r.y_m) {
+        if (pass == 0) ++w.counters.wall_contacts;
+        r.x_m = x;
+        r.y_m = y;
+      }
+    }
+    if (!moved) break;
+  }
+  rebuild_robot_grid(w);
+}
+
+// Where a released or carried puck lies: at the scoop centre, but never through a wall (the gripper
+// reaches beyond the robot's disc, which is all that contacts keep inside).
+void puck_at_gripper(const Scenario& s, const World& w, const Robot& r, double& x, double& y) {
+  gripper_point(w.derived, r, x, y);
+  const double p = s.pucks.radius_m;
+  x = std::clamp(x, p, s.arena.width_m - p);
+  y = std::clamp(y, p, s.arena.height_m - p);
+}
+
+// Rule 1 (take a puck that fits the gripper) and Rule 2 (the microswitch: drop and back up one second),
+// checked at every physics step. While backing up the gripper is releasing and takes nothing.
+void operate_grippers(const Scenario& s, World& w) {
+  const int m = static_cast<int>(w.robots.size());
+  for (int i = 0; i < m; ++i) {
+    Robot& r = w.robots[i];
+    if (r.backup_steps_left > 0) continue;
+    if (r.held_puck < 0) {
+      const int p = puck_in_scoop(s, w, i);
+      if (p < 0) continue;
+      w.puck_grid.remove(p);
+      w.puck_holder[p] = i;
+      r.held_puck = p;
+      ++w.counters.pickups;
+    } else if (r.command.drop_allowed && microswitch(s, w, i)) {
+      const int p = r.held_puck;
+      puck_at_gripper(s, w, r, w.puck_x[p], w.puck_y[p]);
+      w.puck_holder[p] = kFloor;
+      w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
+      r.held_puck = -1;
+      ++w.counters.drops;
+      r.backup_steps_left = w.derived.backup_steps;
+      r.command.motion = Motion::kReverse;
+      continue;
+    }
+    puck_at_gripper(s, w, r, w.puck_x[r.held_puck], w.puck_y[r.held_puck]);
+  }
+}
+
+}  // namespace
+
+void step(const Scenario& s, World& w) {
+  if (w.step % w.derived.steps_per_decision == 0) sense_and_decide(s, w);  // Stage::kSense, kDecide
+  for (Robot& r : w.robots) integrate_arc(r, track(s, w, r), s.motion.dt_s);  // kTrack, kMove
+  resolve_contacts(s, w);                                                  // kContacts
+  operate_grippers(s, w);                                                  // kGripper
+  ++w.step;
+  w.time_s = static_cast<double>(w.step) * s.motion.dt_s;
+}
+
+}  // namespace stigmergy
