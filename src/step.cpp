@@ -71,53 +71,41 @@ Velocity track(const Scenario& s, const World& w, Robot& r) {
   return saturate_wheels(u, s.robots.wheel_base_m, s.robots.max_wheel_speed_mps);
 }
 
-void rebuild_robot_grid(World& w) {
-  w.robot_grid.clear();
-  for (int i = 0; i < static_cast<int>(w.robots.size()); ++i)
-    w.robot_grid.insert(i, w.robots[i].x_m, w.robots[i].y_m);
-}
-
 // Contacts (SPEC 1): penetration is removed along the contact normal, half each between robots; walls
 // last, so that no robot ever ends a step inside a wall. A few passes settle chains of contacts.
 void resolve_contacts(const Scenario& s, World& w) {
   constexpr int kPasses = 4;
   const double R = s.robots.radius_m;
   const double min_d = 2.0 * R, min_d2 = min_d * min_d;
-  const CellGrid& g = w.robot_grid;
   const int m = static_cast<int>(w.robots.size());
   for (int pass = 0; pass < kPasses; ++pass) {
     bool moved = false;
     for (int i = 0; i < m; ++i) {
       Robot& a = w.robots[i];
-      const int c = g.cell_of[i];
-      const int cx = c % g.cols, cy = c / g.cols;
-      for (int yy = std::max(0, cy - 1); yy <= std::min(g.rows - 1, cy + 1); ++yy) {
-        for (int xx = std::max(0, cx - 1); xx <= std::min(g.cols - 1, cx + 1); ++xx) {
-          for (int j = g.head[yy * g.cols + xx]; j >= 0; j = g.next[j]) {
-            if (j <= i) continue;
-            Robot& b = w.robots[j];
-            double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-            const double d2 = dx * dx + dy * dy;
-            if (d2 >= min_d2) continue;
-            double d = std::sqrt(d2);
-            if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
-              dx = 1.0;
-              dy = 0.0;
-              d = 1.0;
-            } else {
-              dx /= d;
-              dy /= d;
-            }
-            const double push = 0.5 * (min_d - (d2 == 0.0 ? 0.0 : d)) + 1e-12;
-            a.x_m -= push * dx;
-            a.y_m -= push * dy;
-            b.x_m += push * dx;
-            b.y_m += push * dy;
-            if (pass == 0) ++w.counters.robot_contacts;
-            moved = true;
-          }
+      w.robot_grid.for_each_near(a.x_m, a.y_m, min_d, [&](int j) {
+        if (j <= i) return true;
+        Robot& b = w.robots[j];
+        double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= min_d2) return true;
+        double d = std::sqrt(d2);
+        if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
+          dx = 1.0;
+          dy = 0.0;
+        } else {
+          dx /= d;
+          dy /= d;
         }
-      }
+        // A hair more than the penetration, so that rounding never leaves the pair overlapping.
+        const double push = 0.5 * (min_d - d) + 1e-12;
+        a.x_m -= push * dx;
+        a.y_m -= push * dy;
+        b.x_m += push * dx;
+        b.y_m += push * dy;
+        if (pass == 0) ++w.counters.robot_contacts;
+        moved = true;
+        return true;
+      });
     }
     for (Robot& r : w.robots) {
       const double x = std::clamp(r.x_m, R, s.arena.width_m - R);
@@ -130,7 +118,7 @@ void resolve_contacts(const Scenario& s, World& w) {
     }
     if (!moved) break;
   }
-  rebuild_robot_grid(w);
+  for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
 }
 
 // Where a released or carried puck lies: at the scoop centre, but never through a wall (the gripper

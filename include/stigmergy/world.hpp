@@ -19,16 +19,38 @@ inline constexpr int kFloor = -1;  // puck holder value: on the floor
 // removing and querying never allocate (no allocation inside step()).
 struct CellGrid {
   double cell_m = 1.0;
+  double inv_cell = 1.0;
   int cols = 1, rows = 1;
   std::vector<int> head;  // per cell: first item or -1
   std::vector<int> next;  // per item: next item in its cell or -1
   std::vector<int> cell_of;  // per item: its cell or -1 when absent
 
   void reset(double width_m, double height_m, double cell_m, int items);
-  int cell_index(double x_m, double y_m) const;
+  int column(double x_m) const { return clamp_index(static_cast<int>(x_m * inv_cell), cols); }
+  int row(double y_m) const { return clamp_index(static_cast<int>(y_m * inv_cell), rows); }
+  // Points on or beyond the arena's edge go to the border cells.
+  int cell_index(double x_m, double y_m) const { return row(y_m) * cols + column(x_m); }
   void insert(int item, double x_m, double y_m);
   void remove(int item);
+  // Moves an item to the cell of (x, y) if it is not there already.
+  void update(int item, double x_m, double y_m);
   void clear();
+
+  // Calls f(item) for every item in the cells that overlap the square of half-side `reach` around (x, y):
+  // one cell in most queries, at most four when reach is below a cell. f returns false to stop.
+  template <typename F>
+  void for_each_near(double x_m, double y_m, double reach_m, F&& f) const {
+    const int x0 = column(x_m - reach_m), x1 = column(x_m + reach_m);
+    const int y0 = row(y_m - reach_m), y1 = row(y_m + reach_m);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        for (int i = head[cy * cols + cx]; i >= 0; i = next[i])
+          if (!f(i)) return;
+  }
+
+ private:
+  // Truncation toward zero sends small negative coordinates to cell 0, as the clamp would anyway.
+  static int clamp_index(int i, int n) { return i < 0 ? 0 : i >= n ? n - 1 : i; }
 };
 
 // Constants derived once from the scenario (like MuJoCo's compiled model); never changed by step().
@@ -43,6 +65,8 @@ struct Derived {
   double scoop_tolerance2 = 0.0;               // squared
   double microswitch_reach2 = 0.0;             // squared (2 r + tolerance)^2
   double cluster_distance2 = 0.0;              // squared
+  double scoop_tolerance_m = 0.0075;
+  double microswitch_reach_m = 0.0375;         // 2 r + tolerance
 };
 
 // One robot's state. The hot pose fields come first; the per-robot controller and generator follow.

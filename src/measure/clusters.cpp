@@ -1,6 +1,8 @@
 // Clusters by single linkage (Beckers et al. 1994; paper section 2): pucks separated by no more than one
-// puck diameter belong together, transitively. Union-find over the puck grid's 3 x 3 neighbourhoods.
+// puck diameter belong together, transitively. Union-find over the puck grid's
+// neighbourhoods.
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "stigmergy/clusters.hpp"
@@ -26,20 +28,15 @@ std::vector<int> link(const World& w) {
   const double d2max = w.derived.cluster_distance2;
   for (int p = 0; p < n; ++p) {
     if (w.puck_holder[p] != kFloor) continue;
-    const int c = g.cell_of[p];
-    const int cx = c % g.cols, cy = c / g.cols;
-    for (int yy = std::max(0, cy - 1); yy <= std::min(g.rows - 1, cy + 1); ++yy) {
-      for (int xx = std::max(0, cx - 1); xx <= std::min(g.cols - 1, cx + 1); ++xx) {
-        for (int q = g.head[yy * g.cols + xx]; q >= 0; q = g.next[q]) {
-          if (q <= p) continue;
-          const double dx = w.puck_x[q] - w.puck_x[p], dy = w.puck_y[q] - w.puck_y[p];
-          if (dx * dx + dy * dy <= d2max) {
-            const int a = find(parent, p), b = find(parent, q);
-            if (a != b) parent[std::max(a, b)] = std::min(a, b);
-          }
-        }
+    g.for_each_near(w.puck_x[p], w.puck_y[p], std::sqrt(d2max), [&](int q) {
+      if (q <= p) return true;
+      const double dx = w.puck_x[q] - w.puck_x[p], dy = w.puck_y[q] - w.puck_y[p];
+      if (dx * dx + dy * dy <= d2max) {
+        const int a = find(parent, p), b = find(parent, q);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
-    }
+      return true;
+    });
   }
   for (int p = 0; p < n; ++p) parent[p] = find(parent, p);
   return parent;

@@ -34,19 +34,49 @@ Velocity saturate_wheels(Velocity u, double wheel_base_m, double max_wheel_speed
   return u;
 }
 
+namespace {
+
+// cos and sin of a small angle by their Taylor series, exact to rounding for |h| <= 0.1 (the first term
+// left out is below 1e-19): one step's half turn is at most about 0.025 rad, and this is several times
+// cheaper than a libm call in the innermost loop.
+constexpr double kSmallAngle = 0.1;
+
+// cos h and sin(h)/h by Horner's rule on their Taylor coefficients (multiplications only).
+void small_cos_sinc(double h, double& c, double& sinc) {
+  constexpr double c2 = 1.0 / 2, c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320, c10 = 1.0 / 3628800;
+  constexpr double s2 = 1.0 / 6, s4 = 1.0 / 120, s6 = 1.0 / 5040, s8 = 1.0 / 362880, s10 = 1.0 / 39916800;
+  const double h2 = h * h;
+  c = 1.0 - h2 * (c2 - h2 * (c4 - h2 * (c6 - h2 * (c8 - h2 * c10))));
+  sinc = 1.0 - h2 * (s2 - h2 * (s4 - h2 * (s6 - h2 * (s8 - h2 * s10))));
+}
+
+}  // namespace
+
 void integrate_arc(Robot& r, Velocity u, double dt_s) {
-  const double dtheta = u.omega_radps * dt_s;
-  const double theta = r.theta_rad + dtheta;
-  const double c = std::cos(theta), s = std::sin(theta);
-  if (std::abs(dtheta) > 1e-9) {
-    const double radius = u.v_mps / u.omega_radps;
-    r.x_m += radius * (s - r.sin_theta);
-    r.y_m -= radius * (c - r.cos_theta);
+  // An arc of turn 2h has the chord v dt sin(h)/h along the heading turned by h: one formula for lines,
+  // arcs and turns on the spot, with no division by omega.
+  const double h = 0.5 * u.omega_radps * dt_s;
+  double ch = 1.0, sinc = 1.0;
+  if (std::abs(h) <= kSmallAngle) {
+    small_cos_sinc(h, ch, sinc);
   } else {
-    // Straight to within rounding: the chord along the mean heading.
-    r.x_m += u.v_mps * dt_s * 0.5 * (c + r.cos_theta);
-    r.y_m += u.v_mps * dt_s * 0.5 * (s + r.sin_theta);
+    ch = std::cos(h);
+    sinc = std::sin(h) / h;
   }
+  const double sh = sinc * h;
+  const double chord = u.v_mps * dt_s * sinc;
+  const double mid_c = r.cos_theta * ch - r.sin_theta * sh;
+  const double mid_s = r.sin_theta * ch + r.cos_theta * sh;
+  r.x_m += chord * mid_c;
+  r.y_m += chord * mid_s;
+  // The heading turns by 2h: rotate the unit vector once more by h, then pull its length back to 1
+  // (one Newton step), so that rounding never lets it drift.
+  double c = mid_c * ch - mid_s * sh;
+  double s = mid_s * ch + mid_c * sh;
+  const double norm = 1.5 - 0.5 * (c * c + s * s);
+  c *= norm;
+  s *= norm;
+  const double theta = r.theta_rad + 2.0 * h;
   r.theta_rad = theta > std::numbers::pi    ? theta - 2.0 * std::numbers::pi
                 : theta <= -std::numbers::pi ? theta + 2.0 * std::numbers::pi
                                              : theta;

@@ -1,23 +1,7 @@
 // The U-shaped gripper and its microswitch (paper section 2; SPEC 2).
-#include <algorithm>
-
 #include "stigmergy/sensors.hpp"
 
 namespace stigmergy {
-
-namespace {
-// Calls f(puck) for every floor puck in the 3 x 3 cells around (x, y); f returns false to stop.
-template <typename F>
-void for_floor_pucks_near(const World& w, double x, double y, F&& f) {
-  const CellGrid& g = w.puck_grid;
-  const int c = g.cell_index(x, y);
-  const int cx = c % g.cols, cy = c / g.cols;
-  for (int yy = std::max(0, cy - 1); yy <= std::min(g.rows - 1, cy + 1); ++yy)
-    for (int xx = std::max(0, cx - 1); xx <= std::min(g.cols - 1, cx + 1); ++xx)
-      for (int p = g.head[yy * g.cols + xx]; p >= 0; p = g.next[p])
-        if (!f(p)) return;
-}
-}  // namespace
 
 int puck_in_scoop(const Scenario&, const World& w, int robot) {
   const Robot& r = w.robots[robot];
@@ -25,7 +9,7 @@ int puck_in_scoop(const Scenario&, const World& w, int robot) {
   gripper_point(w.derived, r, gx, gy);
   int best = -1;
   double best_d2 = w.derived.scoop_tolerance2;
-  for_floor_pucks_near(w, gx, gy, [&](int p) {
+  w.puck_grid.for_each_near(gx, gy, w.derived.scoop_tolerance_m, [&](int p) {
     const double dx = w.puck_x[p] - gx, dy = w.puck_y[p] - gy;
     const double d2 = dx * dx + dy * dy;
     // Nearest first; equal distances (a stack) go to the lowest index, whatever the cell's order.
@@ -44,7 +28,7 @@ bool microswitch(const Scenario&, const World& w, int robot) {
   double gx = 0.0, gy = 0.0;
   gripper_point(w.derived, r, gx, gy);
   bool touched = false;
-  for_floor_pucks_near(w, gx, gy, [&](int p) {
+  w.puck_grid.for_each_near(gx, gy, w.derived.microswitch_reach_m, [&](int p) {
     const double dx = w.puck_x[p] - gx, dy = w.puck_y[p] - gy;
     const bool ahead = (w.puck_x[p] - r.x_m) * r.cos_theta + (w.puck_y[p] - r.y_m) * r.sin_theta > 0.0;
     touched = dx * dx + dy * dy <= w.derived.microswitch_reach2 && ahead;

@@ -47,26 +47,23 @@ std::array<bool, kSectors> obstacle_detectors(const Scenario& s, const World& w,
   const double rho = d.ir_reach_m;
   const double R2 = s.robots.radius_m * s.robots.radius_m;
   std::array<bool, kSectors> seen{};
-  for (int k = 0; k < kSectors; ++k)
+  // Far from every wall (the common case) no sector can reach one.
+  const bool near_wall = r.x_m <= rho || r.y_m <= rho || r.x_m >= s.arena.width_m - rho ||
+                         r.y_m >= s.arena.height_m - rho;
+  for (int k = 0; k < kSectors && near_wall; ++k)
     seen[k] = sector_reaches_wall(r.x_m, r.y_m, rho, e.lo_x[k], e.lo_y[k], e.hi_x[k], e.hi_y[k],
                                   s.arena.width_m, s.arena.height_m);
 
-  // Other robots: only those in the 3 x 3 cells around this one can reach a sector (cell >= rho + R).
-  const CellGrid& g = w.robot_grid;
-  const int c = g.cell_of[robot];
-  const int cx = c % g.cols, cy = c / g.cols;
-  for (int yy = std::max(0, cy - 1); yy <= std::min(g.rows - 1, cy + 1); ++yy) {
-    for (int xx = std::max(0, cx - 1); xx <= std::min(g.cols - 1, cx + 1); ++xx) {
-      for (int j = g.head[yy * g.cols + xx]; j >= 0; j = g.next[j]) {
-        if (j == robot) continue;
-        const double px = w.robots[j].x_m - r.x_m, py = w.robots[j].y_m - r.y_m;
-        for (int k = 0; k < kSectors; ++k) {
-          if (!seen[k] && distance2_to_sector(px, py, rho, e.lo_x[k], e.lo_y[k], e.hi_x[k], e.hi_y[k]) <= R2)
-            seen[k] = true;
-        }
-      }
+  // Other robots: only those whose disc can reach a sector, i.e. centres within rho + R.
+  w.robot_grid.for_each_near(r.x_m, r.y_m, rho + s.robots.radius_m, [&](int j) {
+    if (j == robot) return true;
+    const double px = w.robots[j].x_m - r.x_m, py = w.robots[j].y_m - r.y_m;
+    for (int k = 0; k < kSectors; ++k) {
+      if (!seen[k] && distance2_to_sector(px, py, rho, e.lo_x[k], e.lo_y[k], e.hi_x[k], e.hi_y[k]) <= R2)
+        seen[k] = true;
     }
-  }
+    return true;
+  });
   return seen;
 }
 

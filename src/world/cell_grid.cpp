@@ -7,18 +7,12 @@ namespace stigmergy {
 
 void CellGrid::reset(double width_m, double height_m, double cell, int items) {
   cell_m = cell;
+  inv_cell = 1.0 / cell;
   cols = std::max(1, static_cast<int>(std::ceil(width_m / cell_m)));
   rows = std::max(1, static_cast<int>(std::ceil(height_m / cell_m)));
   head.assign(static_cast<std::size_t>(cols) * rows, -1);
   next.assign(items, -1);
   cell_of.assign(items, -1);
-}
-
-int CellGrid::cell_index(double x_m, double y_m) const {
-  // Points on or beyond the arena's edge go to the border cells.
-  const int cx = std::clamp(static_cast<int>(std::floor(x_m / cell_m)), 0, cols - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor(y_m / cell_m)), 0, rows - 1);
-  return cy * cols + cx;
 }
 
 void CellGrid::insert(int item, double x_m, double y_m) {
@@ -36,6 +30,12 @@ void CellGrid::remove(int item) {
   *link = next[item];
   next[item] = -1;
   cell_of[item] = -1;
+}
+
+void CellGrid::update(int item, double x_m, double y_m) {
+  if (cell_index(x_m, y_m) == cell_of[item]) return;
+  remove(item);
+  insert(item, x_m, y_m);
 }
 
 void CellGrid::clear() {

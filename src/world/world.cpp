@@ -38,6 +38,8 @@ Derived derive(const Scenario& s) {
   d.scoop_tolerance2 = s.gripper.scoop_tolerance_m * s.gripper.scoop_tolerance_m;
   const double touch = 2.0 * s.pucks.radius_m + s.gripper.microswitch_tolerance_m;
   d.microswitch_reach2 = touch * touch;
+  d.microswitch_reach_m = touch;
+  d.scoop_tolerance_m = s.gripper.scoop_tolerance_m;
   d.cluster_distance2 = s.measure.cluster_distance_m * s.measure.cluster_distance_m;
   return d;
 }
@@ -52,7 +54,8 @@ World make_world(const Scenario& s, std::uint64_t run) {
   w.puck_holder.assign(n, kFloor);
   Rng puck_rng(mix_seed(s.seed, run, kPuckStream));
   lay_out_pucks(s, puck_rng, w.puck_x, w.puck_y);
-  // Cells no smaller than the widest puck query (microswitch, cluster distance), so 3 x 3 cells suffice.
+  // Cells about the widest puck query (the cluster distance): a scoop or microswitch query then reads one
+  // cell in most steps and at most four.
   const double touch = 2.0 * s.pucks.radius_m + s.gripper.microswitch_tolerance_m;
   const double puck_cell = std::max({s.measure.cluster_distance_m, touch, s.gripper.scoop_tolerance_m});
   w.puck_grid.reset(s.arena.width_m, s.arena.height_m, puck_cell, n);
@@ -75,8 +78,8 @@ World make_world(const Scenario& s, std::uint64_t run) {
     r.rng = Rng(mix_seed(s.seed, run, kRobotStreamBase + static_cast<std::uint64_t>(i)));
     r.controller = make_controller(s);
   }
-  // Cells cover the IR reach plus a robot radius, so a 3 x 3 neighbourhood sees every robot that an IR
-  // sector or a contact can touch.
+  // Cells as wide as the IR reach plus a robot radius: an IR query reads at most 3 x 3 cells, a contact
+  // query at most 2 x 2.
   const double robot_cell = std::max(2.0 * s.robots.radius_m, w.derived.ir_reach_m + s.robots.radius_m);
   w.robot_grid.reset(s.arena.width_m, s.arena.height_m, robot_cell, m);
   for (int i = 0; i < m; ++i) w.robot_grid.insert(i, w.robots[i].x_m, w.robots[i].y_m);
