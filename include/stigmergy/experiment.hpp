@@ -20,8 +20,12 @@ struct MinuteRecord {
 
 struct RunOptions {
   std::uint64_t run = 0;  // the run number: with scenario.seed it derives every generator
+  // Check the world's invariants after every step; a violation throws InvariantViolation.
+  bool check_invariants = false;
   // Called at minute 0 and at every record, after the count (pucks.csv, snapshots, replays).
   std::function<void(const World&, const MinuteRecord&)> on_record;
+  // Called once on the fresh world, before the first step: attach observers to its controllers (--trace).
+  std::function<void(World&)> on_start;
 };
 
 struct RunResult {

@@ -1,16 +1,28 @@
 // One run: step until one cluster of all pucks or the cap, recording every simulated minute.
 #include "stigmergy/experiment.hpp"
+
+#include "stigmergy/invariants.hpp"
 #include "stigmergy/step.hpp"
 
 namespace stigmergy {
 
 RunResult run_experiment(const Scenario& s, const RunOptions& options) {
   World w = make_world(s, options.run);
+  if (options.check_invariants) {
+    if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
+  }
+  if (options.on_start) options.on_start(w);
   RunResult result;
   const int n = s.pucks.count;
   for (int minute = 0;; ++minute) {
-    if (minute > 0)
-      for (int k = 0; k < w.derived.steps_per_record; ++k) step(s, w);
+    if (minute > 0) {
+      for (int k = 0; k < w.derived.steps_per_record; ++k) {
+        step(s, w);
+        if (options.check_invariants) {
+          if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
+        }
+      }
+    }
     const ClusterCount c = count_clusters(s, w);
     const MinuteRecord record{minute, c.clusters, c.largest};
     result.minutes.push_back(record);
