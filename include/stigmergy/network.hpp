@@ -42,6 +42,7 @@ Network default_network();
 
 // Reads a network file; throws InputError naming the file, key and value of every problem.
 Network load_network(const std::string& path);
+Network parse_network(const std::string& text, const std::string& path);
 
 void validate(const Network& network);
 

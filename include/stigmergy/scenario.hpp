@@ -107,6 +107,8 @@ void validate(const Scenario& scenario);
 
 // Reads a TOML scenario file over the defaults; unknown keys, wrong types and invalid values are errors.
 Scenario load_scenario(const std::string& path);
+// The same from text; `path` names it in messages and anchors a relative network file.
+Scenario parse_scenario(const std::string& text, const std::string& path);
 
 // The number of physics steps in an interval that must be a whole number of steps.
 int steps_in(double interval_s, double dt_s);

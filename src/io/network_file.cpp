@@ -32,8 +32,10 @@ bool parse_type(const std::string& s, AntigenType& t) {
 
 }  // namespace
 
-Network load_network(const std::string& path) {
-  const toml::table root = parse_toml_file(path);
+Network load_network(const std::string& path) { return parse_network(read_text_file(path), path); }
+
+Network parse_network(const std::string& text, const std::string& path) {
+  const toml::table root = parse_toml_text(text, path);
   Network n;
   n.source = path;
   n.antibodies.clear();

@@ -35,8 +35,10 @@ void read_poses(const toml::array& poses, const std::string& file, ProblemList& 
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path) {
-  const toml::table root = parse_toml_file(path);
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_text_file(path), path); }
+
+Scenario parse_scenario(const std::string& text, const std::string& path) {
+  const toml::table root = parse_toml_text(text, path);
   Scenario s = paper_scenario();
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();

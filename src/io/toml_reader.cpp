@@ -25,7 +25,7 @@ std::string show(const toml::node& node) {
   return "a date or time";
 }
 
-toml::table parse_toml_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(Problem{path, "", "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"});
@@ -33,14 +33,20 @@ toml::table parse_toml_file(const std::string& path) {
   if (!in) throw InputError(Problem{path, "", "", "cannot be read"});
   std::ostringstream text;
   text << in.rdbuf();
+  return text.str();
+}
+
+toml::table parse_toml_text(const std::string& text, const std::string& source) {
   try {
-    return toml::parse(text.str(), path);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     std::string what(e.description());
-    throw InputError(Problem{fmt::format("{}:{}:{}", path, b.line, b.column), "", "", "TOML syntax error: " + what});
+    throw InputError(Problem{fmt::format("{}:{}:{}", source, b.line, b.column), "", "", "TOML syntax error: " + what});
   }
 }
+
+toml::table parse_toml_file(const std::string& path) { return parse_toml_text(read_text_file(path), path); }
 
 const toml::node* TomlReader::find(const char* key) {
   known_.insert(key);

@@ -43,5 +43,9 @@ std::string show(const toml::node& node);
 
 // Parses a file; a missing file or a syntax error becomes an InputError naming file, line and column.
 toml::table parse_toml_file(const std::string& path);
+// Parses text that came from `source` (a file name, for messages).
+toml::table parse_toml_text(const std::string& text, const std::string& source);
+// The whole file as text; a missing or unreadable file is an InputError.
+std::string read_text_file(const std::string& path);
 
 }  // namespace stigmergy
