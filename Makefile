@@ -3,7 +3,7 @@ PRESET ?= release
 JOBS   ?= 2
 BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,$(if $(filter debug,$(PRESET)),build-debug,build))
 
-.PHONY: deps configure build test run bench sanitize clean
+.PHONY: deps configure build test run bench sanitize fuzz clean
 
 deps:
 	@scripts/install-deps.sh
@@ -29,3 +29,7 @@ sanitize:
 
 clean:
 	rm -rf build build-debug build-sanitize
+
+# Bounded libFuzzer runs of the scenario and network parsers (FUZZ_SECONDS per target, default 60).
+fuzz: deps
+	@scripts/fuzz.sh
