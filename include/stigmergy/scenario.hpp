@@ -51,7 +51,10 @@ struct SensorParams {
 };
 
 struct GripperParams {
-  double scoop_tolerance_m = 0.0075;        // a puck "fits neatly": |p - g| <= this (SPEC 2)
+  // A puck "fits neatly": |p - g| <= this. SPEC 2 had 0.5 r_puck = 7.5 mm; calibrated once, openly, to one
+  // puck radius (SPEC 7 allows it; docs/model.md has the evidence): at 7.5 mm neither Rules 1-5 nor the
+  // immune navigator ever finishes.
+  double scoop_tolerance_m = 0.015;
   double microswitch_tolerance_m = 0.0075;  // touching the held puck: |p - g| <= 2 r + this
 };
 
@@ -75,6 +78,8 @@ struct BehaviourParams {
   double heading_tolerance_deg = 5.0; // Rules 3/4: keep the goal heading while the error exceeds this
   double turn_back_deg = 179.0;       // immune TurnBack offset (180 is the tracker's unstable point)
   double reached_heading_rad = 0.1;   // immune: a turn's heading counts as reached below this error
+  bool corner_escape = true;          // Rule 5: after a full turn without a clear front, S3 alone suffices
+  bool random_turn_after_backup = true;  // Rules 1-5 and immune: turn by a random angle after Rule 2's back-up
 };
 
 struct MeasureParams {

@@ -7,6 +7,8 @@
 
 namespace stigmergy {
 
-std::unique_ptr<Controller> make_random_walk(const Scenario& s);
+std::unique_ptr<Controller> make_random_walk(const Scenario& s);       // random_walk.cpp
+std::unique_ptr<Controller> make_rules(const Scenario& s);             // rules.cpp: Rules 1-5
+std::unique_ptr<Controller> make_immune_navigator(const Scenario& s);  // immune_navigator.cpp: Rule 3a
 
 }  // namespace stigmergy

@@ -1,17 +1,30 @@
 #include "control/obstacle_avoidance.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace stigmergy {
 
 ObstacleAvoidance::ObstacleAvoidance(const BehaviourParams& p)
-    : turn_rate_radps_(p.turn_rate_radps), extra_turn_max_rad_(p.extra_turn_max_deg * std::numbers::pi / 180.0) {}
+    : turn_rate_radps_(p.turn_rate_radps),
+      extra_turn_max_rad_(p.extra_turn_max_deg * std::numbers::pi / 180.0),
+      corner_escape_(p.corner_escape) {}
 
 bool ObstacleAvoidance::update(const Readings& in, Rng& rng, Command& command) {
-  const bool ahead = obstacle_ahead(in);
+  const bool front = obstacle_ahead(in);
+  if (phase_ != Phase::kIdle)
+    turned_rad_ += std::abs(std::remainder(in.pose.theta_rad - last_heading_rad_, 2.0 * std::numbers::pi));
+  last_heading_rad_ = in.pose.theta_rad;
+  if (!front) escaping_ = false;  // out of the corner
+  if (corner_escape_ && turned_rad_ >= 2.0 * std::numbers::pi) escaping_ = true;
+  // Escaping a corner, only S3 counts, and there is no extra angle (it would turn back into the walls).
+  const bool blocked = escaping_ ? in.obstacle[2] : front;
   switch (phase_) {
     case Phase::kIdle: {
-      if (!ahead) return false;
+      if (!blocked) {
+        turned_rad_ = 0.0;
+        return false;
+      }
       // Away from the obstacle: right when it is more to the left, left when more to the right.
       const int left = in.obstacle[0] + in.obstacle[1], right = in.obstacle[3] + in.obstacle[4];
       direction_ = left > right ? -1.0 : left < right ? 1.0 : (rng.coin() ? 1.0 : -1.0);
@@ -20,7 +33,11 @@ bool ObstacleAvoidance::update(const Readings& in, Rng& rng, Command& command) {
       break;
     }
     case Phase::kUntilClear:
-      if (!ahead) {
+      if (!blocked) {
+        if (escaping_) {
+          phase_ = Phase::kIdle;
+          return false;
+        }
         const double extra = rng.uniform(0.0, extra_turn_max_rad_);
         command = turn_on_spot(direction_ * turn_rate_radps_, extra);
         phase_ = Phase::kExtraTurn;

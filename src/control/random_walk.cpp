@@ -15,15 +15,17 @@ class RandomWalk final : public Controller {
 
   void decide(const Readings& in, Rng& rng, Command& command) override {
     if (avoidance_.update(in, rng, command)) {  // Rule 5 first
-      forward_ = false;
+      forward_ = turning_ = false;
       return;
     }
     if (in.backup_ended) {  // after Rule 2's back-up: turn by a random angle
       command = random_turn(behaviour_, rng);
       forward_ = false;
+      turning_ = true;
       return;
     }
-    if (command.motion == Motion::kTurn && command.turn_left_rad > 0.0) return;  // finish the turn
+    if (turning_ && command.turn_left_rad > 0.0) return;  // finish the random turn
+    turning_ = false;
     if (!forward_) {  // go forward: a straight reference from where the robot now stands
       command = track_from(in.pose, in.pose.theta_rad, in.time_s);
       forward_ = true;
@@ -35,6 +37,7 @@ class RandomWalk final : public Controller {
   BehaviourParams behaviour_;
   ObstacleAvoidance avoidance_;
   bool forward_ = false;
+  bool turning_ = false;  // the random turn after a back-up is under way
 };
 
 }  // namespace

@@ -13,6 +13,8 @@ std::map<std::string, ControllerFactory>& registry() {
   // The built-in controllers, one line each (habit 5).
   static std::map<std::string, ControllerFactory> r{
       {"random", make_random_walk},
+      {"rules", make_rules},
+      {"immune", make_immune_navigator},
   };
   return r;
 }

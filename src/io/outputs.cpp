@@ -70,7 +70,9 @@ nlohmann::ordered_json to_json(const Scenario& s) {
                     {"backup_s", s.behaviour.backup_s},
                     {"heading_tolerance_deg", s.behaviour.heading_tolerance_deg},
                     {"turn_back_deg", s.behaviour.turn_back_deg},
-                    {"reached_heading_rad", s.behaviour.reached_heading_rad}};
+                    {"reached_heading_rad", s.behaviour.reached_heading_rad},
+                    {"corner_escape", s.behaviour.corner_escape},
+                    {"random_turn_after_backup", s.behaviour.random_turn_after_backup}};
   j["measure"] = {{"cluster_distance_m", s.measure.cluster_distance_m},
                   {"record_period_s", s.measure.record_period_s},
                   {"max_minutes", s.measure.max_minutes}};

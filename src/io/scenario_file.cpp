@@ -27,6 +27,8 @@ void read_poses(const toml::array& poses, const std::string& file, ProblemList& 
     r.read("y_m", p.y_m);
     r.read("theta_deg", theta_deg);
     r.reject_unknown();
+    for (const char* k : {"x_m", "y_m"})
+      if (!t->contains(k)) problems.add(key + "." + k, "missing", "each pose needs x_m and y_m (theta_deg is optional)");
     p.theta_rad = theta_deg * std::numbers::pi / 180.0;
     out.push_back(p);
   }
@@ -122,6 +124,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     r.read("heading_tolerance_deg", s.behaviour.heading_tolerance_deg);
     r.read("turn_back_deg", s.behaviour.turn_back_deg);
     r.read("reached_heading_rad", s.behaviour.reached_heading_rad);
+    r.read("corner_escape", s.behaviour.corner_escape);
+    r.read("random_turn_after_backup", s.behaviour.random_turn_after_backup);
     r.reject_unknown();
   }
   if (const toml::table* t = top.table("measure")) {
@@ -132,7 +136,17 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     r.reject_unknown();
   }
   top.reject_unknown();
-  problems.throw_if_any();
+  if (!problems.empty()) {
+    // Report what could not be read together with what was read but is invalid, so that one attempt shows
+    // every problem of the file; a key already reported is not reported again.
+    try {
+      validate(s);
+    } catch (const InputError& e) {
+      for (const Problem& p : e.problems())
+        if (!problems.has_key(p.key)) problems.add(p.key, p.value, p.allowed);
+    }
+    problems.throw_if_any();
+  }
 
   if (!network_file.empty()) {
     std::filesystem::path p(network_file);

@@ -90,6 +90,13 @@ void TomlReader::read(const char* k, std::string& out) {
   else bad(k, *n, "must be a string");
 }
 
+void TomlReader::read(const char* k, bool& out) {
+  const toml::node* n = find(k);
+  if (!n) return;
+  if (auto b = n->as_boolean()) out = b->get();
+  else bad(k, *n, "must be true or false");
+}
+
 const toml::table* TomlReader::table(const char* k) {
   const toml::node* n = find(k);
   if (!n) return nullptr;

@@ -20,6 +20,7 @@ class TomlReader {
   void read(const char* key, int& out);
   void read(const char* key, std::uint64_t& out);
   void read(const char* key, std::string& out);
+  void read(const char* key, bool& out);
   // A sub-table, or nullptr when absent (a wrong type is reported).
   const toml::table* table(const char* key);
   const toml::array* array(const char* key);
