@@ -1,8 +1,8 @@
 // Behaviour in the world (issue: controllers): Rules 1-5 and the immune navigator over 20 seeds with one
 // and with two robots, to the default cap (1440 minutes). It reports the fraction of runs that reach one
-// cluster and the median minutes, and the pick-ups over time (SPEC 9 warns of a stall). It asserts only
-// what must hold whatever the outcome; the paper's claim (every run reaches one cluster) is a finding to
-// report, not an assertion, until the model meets it. Slow in Debug: filter it out with -E Behaviour.
+// cluster and the median minutes, and the pick-ups over time (SPEC 9 warns of a stall), and asserts the
+// issue's bar: at least 90% of runs reach one cluster within the cap. Under spec-original.toml (SPEC as first
+// written) this fails: docs/model.md. Slow in Debug: the sanitizer run filters it out with -E Behaviour.
 #include <algorithm>
 #include <iostream>
 #include <limits>
@@ -64,6 +64,7 @@ TEST_P(ControllersBehaviour, TwentySeedsToTheDefaultCap) {
       setting.controller, setting.robots, reached, kSeeds, 100.0 * reached / kSeeds, median_text,
       static_cast<double>(early) / kSeeds, static_cast<double>(middle) / kSeeds, static_cast<double>(late) / kSeeds);
   RecordProperty("reached_one_cluster", reached);
+  EXPECT_GE(reached * 10, kSeeds * 9) << "fewer than 90% of runs reached one cluster";
   RecordProperty("median_minutes", median_text);
 }
 

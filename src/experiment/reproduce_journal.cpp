@@ -1,0 +1,158 @@
+#include "experiment/reproduce_journal.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "stigmergy/error.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+constexpr int kJournalVersion = 1;
+constexpr const char* kJournalTag = "stigmergy_reproduce_journal";
+
+ReproduceRun parse_run(const nlohmann::json& j) {
+  ReproduceRun r;
+  r.controller = j.at("controller").get<std::string>();
+  r.robots = j.at("robots").get<int>();
+  r.run = j.at("run").get<int>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  if (!j.at("minutes_to_single_cluster").is_null()) r.minutes_to_single_cluster = j.at("minutes_to_single_cluster").get<int>();
+  r.clusters = j.at("clusters").get<std::vector<int>>();
+  r.largest = j.at("largest").get<std::vector<int>>();
+  r.counters.pickups = j.at("pickups").get<std::int64_t>();
+  r.counters.drops = j.at("drops").get<std::int64_t>();
+  r.counters.wall_contacts = j.at("wall_contacts").get<std::int64_t>();
+  r.counters.robot_contacts = j.at("robot_contacts").get<std::int64_t>();
+  r.steps = j.at("steps").get<std::int64_t>();
+  r.wall_s = j.at("wall_s").get<double>();
+  r.cpu_s = j.value("cpu_s", 0.0);
+  if (r.clusters.empty() || r.clusters.size() != r.largest.size())
+    throw std::runtime_error("the per-minute records are empty or of unequal length");
+  return r;
+}
+
+JournalHeader parse_header(const nlohmann::json& j) {
+  if (j.at(kJournalTag).get<int>() != kJournalVersion) throw std::runtime_error("another journal version");
+  return {j.at("fingerprint").get<std::string>(), j.at("runs").get<int>(), j.at("seed").get<std::uint64_t>(),
+          j.at("max_minutes").get<int>()};
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw InputError(Problem{path, "", "", what});
+}
+
+}  // namespace
+
+JournalHeader journal_header_for(const Scenario& base, int runs) {
+  // The effective scenario without file names, so that the same scenario given by another path matches.
+  const std::string text = design_scenario_json(base, false).dump();
+  return {fmt::format("{:016x}", fnv1a(text)), runs, base.seed, base.measure.max_minutes};
+}
+
+std::string journal_header_line(const JournalHeader& h) {
+  nlohmann::ordered_json j;
+  j[kJournalTag] = kJournalVersion;
+  j["fingerprint"] = h.fingerprint;
+  j["runs"] = h.runs;
+  j["seed"] = h.seed;
+  j["max_minutes"] = h.max_minutes;
+  return j.dump() + "\n";
+}
+
+std::string journal_run_line(const ReproduceRun& r) {
+  nlohmann::ordered_json j;
+  j["controller"] = r.controller;
+  j["robots"] = r.robots;
+  j["run"] = r.run;
+  j["seed"] = r.seed;
+  j["minutes_to_single_cluster"] =
+      r.minutes_to_single_cluster ? nlohmann::ordered_json(*r.minutes_to_single_cluster) : nullptr;
+  j["pickups"] = r.counters.pickups;
+  j["drops"] = r.counters.drops;
+  j["wall_contacts"] = r.counters.wall_contacts;
+  j["robot_contacts"] = r.counters.robot_contacts;
+  j["steps"] = r.steps;
+  j["wall_s"] = r.wall_s;
+  j["cpu_s"] = r.cpu_s;
+  j["clusters"] = r.clusters;
+  j["largest"] = r.largest;
+  return j.dump() + "\n";
+}
+
+JournalContents read_journal(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) fail(path, "cannot be read");
+  std::ostringstream buffer;
+  buffer << f.rdbuf();
+  const std::string text = buffer.str();
+
+  JournalContents c;
+  std::size_t start = 0;
+  for (int line = 1; start < text.size(); ++line) {
+    const std::size_t end = text.find('\n', start);
+    const bool complete = end != std::string::npos;
+    const bool last = !complete || end + 1 == text.size();
+    const std::string_view body(text.data() + start, (complete ? end : text.size()) - start);
+    try {
+      if (!complete) throw std::runtime_error("no end of line");
+      const nlohmann::json j = nlohmann::json::parse(body);
+      if (line == 1)
+        c.header = parse_header(j);
+      else
+        c.runs.push_back(parse_run(j));
+      c.valid_bytes = end + 1;
+    } catch (const std::exception& e) {
+      // The last line may be torn by a kill in the middle of its write: it was never counted as done.
+      if (last) {
+        c.torn_tail = true;
+        break;
+      }
+      fail(path, fmt::format("line {} is not a journal line ({}); delete the file or run without --resume", line,
+                             e.what()));
+    }
+    start = end + 1;
+  }
+  if (!c.header) c.runs.clear();
+  return c;
+}
+
+JournalWriter::JournalWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(path, fmt::format("cannot be opened for writing: {}", std::strerror(errno)));
+  if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
+    const int e = errno;
+    ::close(fd_);
+    fail(path, fmt::format("cannot be truncated: {}", std::strerror(e)));
+  }
+}
+
+JournalWriter::~JournalWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void JournalWriter::append(const std::string& line) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const char* p = line.data();
+  std::size_t left = line.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail(path_, fmt::format("write failed: {}", std::strerror(errno)));
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  // Durable before the run counts as done: a power cut then loses at most the line being written.
+  if (::fsync(fd_) != 0) fail(path_, fmt::format("fsync failed: {}", std::strerror(errno)));
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,59 @@
+// The files of `stigmergy reproduce`, computed from the finished runs alone (never from timing or thread
+// order), so that they are byte-identical for any number of workers and after any resume.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "stigmergy/reproduce.hpp"
+#include "stigmergy/world.hpp"
+
+namespace stigmergy {
+
+// One finished run as the journal keeps it: all that the report needs, and the record of each minute.
+struct ReproduceRun {
+  std::string controller;
+  int robots = 0;
+  int run = 0;
+  std::uint64_t seed = 0;
+  std::optional<int> minutes_to_single_cluster;  // empty: censored at the cap
+  std::vector<int> clusters;  // at minute 0, 1, 2, ... (one record a minute, SPEC 6)
+  std::vector<int> largest;
+  Counters counters;
+  std::int64_t steps = 0;
+  double wall_s = 0.0;  // journalled for timing reports; never written to the result files
+  double cpu_s = 0.0;   // thread CPU time of the run, likewise
+};
+
+struct SettingRuns {
+  ReproduceSetting setting;
+  bool ran = false;                // false: its controller is not registered
+  std::vector<ReproduceRun> runs;  // by run number, all of them when ran
+};
+
+struct ReproduceFiles {
+  std::string runs_csv, curves_csv, summary_csv, comparisons_csv, summary_json, claims_md;
+};
+
+// FNV-1a, 64 bits (Fowler, Noll and Vo): a stable hash of names and of the scenario for seeds and fingerprints.
+std::uint64_t fnv1a(std::string_view text);
+
+// The scenario shared by every setting, as JSON: the base scenario with the immune network, without the
+// controller and robot count that the design sets. `with_source` keeps the file names (provenance); the
+// journal's fingerprint drops them so that the same scenario by another path still matches.
+nlohmann::ordered_json design_scenario_json(const Scenario& base, bool with_source);
+
+// `settings` in reproduce_design() order.
+ReproduceFiles make_reproduce_files(const Scenario& base, int runs, const std::vector<SettingRuns>& settings);
+
+// The verdict of a claim that a ratio exceeds `value` (brief: holds when the CI lies above, does not hold
+// when it lies below, inconclusive otherwise).
+enum class Verdict { kHolds, kDoesNotHold, kInconclusive, kNotRun };
+const char* to_string(Verdict v);
+
+}  // namespace stigmergy

@@ -1,0 +1,148 @@
+// `stigmergy reproduce` through the real binary (STIGMERGY_BINARY): the files do not depend on --jobs, each
+// has its header, and bad options or a mismatched journal are bad input (exit 2).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kResultFiles{"runs.csv",     "curves.csv", "summary.csv", "comparisons.csv",
+                                            "summary.json", "claims.md"};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+struct Result {
+  int status = -1;
+  std::string err;
+};
+
+// Runs the binary with `args`, stdout and stderr to files in `dir`; returns the exit status.
+Result run_binary(const std::vector<std::string>& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  std::string command = std::string("'") + STIGMERGY_BINARY + "'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  command += " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int raw = std::system(command.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.err = read_text(err);
+  return r;
+}
+
+class ReproduceCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    scratch_ = fs::temp_directory_path() / ("stigmergy-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(scratch_);
+  }
+  // A small sweep: 3 runs per setting, capped at 20 minutes.
+  Result small(const std::string& out, const std::string& jobs, std::vector<std::string> extra = {},
+               const std::string& cap = "20") {
+    std::vector<std::string> args{"reproduce", "--runs", "3", "--max-minutes", cap, "--jobs", jobs, "--out",
+                                  (scratch_ / out).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_binary(args, scratch_);
+  }
+  fs::path scratch_;
+};
+
+TEST_F(ReproduceCli, FilesAreByteIdenticalForOneAndTwoWorkers) {
+  ASSERT_EQ(small("j1", "1").status, 0);
+  ASSERT_EQ(small("j2", "2").status, 0);
+  for (const std::string& name : kResultFiles) {
+    const std::string a = read_text(scratch_ / "j1" / name), b = read_text(scratch_ / "j2" / name);
+    EXPECT_FALSE(a.empty()) << name;
+    EXPECT_EQ(a, b) << name << " differs between --jobs 1 and --jobs 2";
+  }
+}
+
+TEST_F(ReproduceCli, EveryFileExistsWithItsHeader) {
+  const Result r = small("out", "2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = scratch_ / "out";
+  auto first_line = [&](const std::string& name) {
+    const std::string text = read_text(dir / name);
+    return text.substr(0, text.find('\n'));
+  };
+  EXPECT_EQ(first_line("runs.csv"),
+            "controller,robots,run,seed,minutes_to_single_cluster,completed,minutes_recorded,final_clusters,"
+            "final_largest_cluster,pickups,drops,contacts");
+  EXPECT_EQ(first_line("curves.csv"),
+            "controller,robots,minute,running,clusters_mean,clusters_median,clusters_p10,clusters_p90,"
+            "largest_mean,largest_median,largest_p10,largest_p90");
+  EXPECT_EQ(first_line("summary.csv"),
+            "controller,robots,runs,completed,median_minutes,median_ci_low,median_ci_high,rmst_minutes,rmst_ci_low,"
+            "rmst_ci_high,rmst_tau_minutes");
+  EXPECT_EQ(first_line("comparisons.csv"),
+            "a_controller,a_robots,b_controller,b_robots,median_ratio,median_ratio_low,median_ratio_high,"
+            "ratio_ci_low,ratio_ci_high,logrank_chi2,logrank_p,mannwhitney_u,mannwhitney_p");
+  EXPECT_EQ(first_line("claims.md"), "# The paper's claims, tested");
+  EXPECT_TRUE(fs::exists(dir / ".journal.jsonl"));
+
+  // Every setting that ran has its 3 runs, and a curve from minute 0.
+  const nlohmann::json summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+  const std::size_t settings = summary.at("settings").size();
+  EXPECT_EQ(settings + summary.at("design").at("not_run").size(), 6u);
+  std::istringstream runs(read_text(dir / "runs.csv"));
+  std::string line;
+  int rows = -1;
+  while (std::getline(runs, line)) ++rows;
+  EXPECT_EQ(rows, static_cast<int>(3 * settings));
+  for (const auto& s : summary.at("settings")) {
+    EXPECT_EQ(s.at("runs"), 3);
+    EXPECT_EQ(s.at("rmst_tau_minutes"), 20);
+  }
+  // claims.md: one table row per claim reading and setting (1, 2a, 2b: per robot count; 3: per controller; 4).
+  std::istringstream claims(read_text(dir / "claims.md"));
+  int table_rows = 0;
+  while (std::getline(claims, line))
+    if (line.rfind("| ", 0) == 0) ++table_rows;
+  EXPECT_EQ(table_rows, 1 + 2 + 2 + 2 + 3 + 1);
+  EXPECT_EQ(summary.at("claims").size(), 10u);
+  for (const auto& c : summary.at("claims")) EXPECT_FALSE(c.at("verdict").get<std::string>().empty());
+}
+
+TEST_F(ReproduceCli, BadOptionsAndAMismatchedJournalAreBadInput) {
+  EXPECT_EQ(small("bad", "1", {"--runs", "0"}).status, 2);
+  EXPECT_EQ(small("bad", "0").status, 2);
+  ASSERT_EQ(small("out", "2").status, 0);
+  // The same directory resumed with another cap or seed: exit 2 with one clear line.
+  for (const auto& [other, cap] : {std::pair<std::vector<std::string>, std::string>{{"--resume"}, "21"},
+                                   std::pair<std::vector<std::string>, std::string>{{"--resume", "--seed", "2"}, "20"}}) {
+    const Result r = small("out", "2", other, cap);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("run without --resume"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // Resuming a finished sweep computes nothing and rewrites the same files.
+  const std::string before = read_text(scratch_ / "out" / "summary.json");
+  const Result again = small("out", "2", {"--resume"});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("resuming:"), std::string::npos);
+  EXPECT_NE(read_text(scratch_ / "stdout.txt").find("0 computed"), std::string::npos);
+  EXPECT_EQ(read_text(scratch_ / "out" / "summary.json"), before);
+}
+
+}  // namespace

@@ -1,0 +1,155 @@
+// An interrupted `stigmergy reproduce` resumes without recomputing or duplicating a run, and ends with the
+// same files, byte for byte, as a sweep that was never interrupted: after SIGKILL (with a torn last journal
+// line), and after SIGINT (a clean stop, exit 130).
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kResultFiles{"runs.csv",     "curves.csv", "summary.csv", "comparisons.csv",
+                                            "summary.json", "claims.md"};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+int count_lines(const fs::path& p) {
+  const std::string text = read_text(p);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Starts the binary with stdout and stderr to files; returns its pid.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  std::vector<std::string> all{STIGMERGY_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string out_path = out.string(), err_path = err.string();  // no allocation after fork
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int o = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// The exit status, or 128 + the signal that killed it (the shell's convention).
+int wait_for(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
+// Waits until the journal holds at least `lines` lines, or the child has ended; false if it ended first.
+bool wait_for_lines(const fs::path& journal, int lines, pid_t pid) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(journal) && count_lines(journal) >= lines) return true;
+    int raw = 0;
+    if (::waitpid(pid, &raw, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+class ReproduceResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    scratch_ = fs::temp_directory_path() / ("stigmergy-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(scratch_);
+  }
+  // 3 runs per setting, capped at 200 minutes: long enough for a kill to land in the middle.
+  std::vector<std::string> sweep(const std::string& out, const std::string& jobs, bool resume) const {
+    std::vector<std::string> args{"reproduce", "--runs",      "3", "--max-minutes", "200", "--seed", "5",
+                                  "--jobs",    jobs,          "--out", (scratch_ / out).string()};
+    if (resume) args.push_back("--resume");
+    return args;
+  }
+  int run(const std::vector<std::string>& args) {
+    return wait_for(spawn(args, scratch_ / "stdout.txt", scratch_ / "stderr.txt"));
+  }
+  fs::path scratch_;
+};
+
+TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
+  ASSERT_EQ(run(sweep("whole", "2", false)), 0) << read_text(scratch_ / "stderr.txt");
+  const int total_lines = count_lines(scratch_ / "whole" / ".journal.jsonl");  // header + every run
+  ASSERT_GE(total_lines, 1 + 6);
+
+  // 1. SIGKILL once a few runs are journalled: nothing but the journal is written.
+  const fs::path dir = scratch_ / "cut", journal = dir / ".journal.jsonl";
+  pid_t pid = spawn(sweep("cut", "1", false), scratch_ / "cut-out.txt", scratch_ / "cut-err.txt");
+  ASSERT_TRUE(wait_for_lines(journal, 1 + 3, pid)) << "the sweep ended before it could be killed";
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  const int kept = count_lines(journal);
+  ASSERT_LT(kept, total_lines) << "the sweep finished before the kill landed";
+  for (const std::string& name : kResultFiles) EXPECT_FALSE(fs::exists(dir / name)) << name;
+  {
+    // As if killed in the middle of a line.
+    std::ofstream torn(journal, std::ios::app | std::ios::binary);
+    torn << R"({"controller":"random","robots":1,"run":2,"se)";
+  }
+
+  // 2. Resume, and stop it cleanly with SIGINT after a few more runs: exit 130, whole lines only.
+  pid = spawn(sweep("cut", "2", true), scratch_ / "int-out.txt", scratch_ / "int-err.txt");
+  ASSERT_TRUE(wait_for_lines(journal, kept + 2, pid)) << "the resumed sweep ended before it could be interrupted";
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_for(pid), 130) << read_text(scratch_ / "int-err.txt");
+  const std::string interrupted_err = read_text(scratch_ / "int-err.txt");
+  EXPECT_NE(interrupted_err.find("a torn last line was discarded"), std::string::npos) << interrupted_err;
+  EXPECT_NE(interrupted_err.find("--resume"), std::string::npos) << interrupted_err;
+  const std::string text = read_text(journal);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  for (const std::string& name : kResultFiles) EXPECT_FALSE(fs::exists(dir / name)) << name;
+
+  // 3. Resume to the end: the same files as the uninterrupted sweep, and each run journalled once.
+  ASSERT_EQ(run(sweep("cut", "2", true)), 0) << read_text(scratch_ / "stderr.txt");
+  for (const std::string& name : kResultFiles)
+    EXPECT_EQ(read_text(dir / name), read_text(scratch_ / "whole" / name)) << name << " differs after resuming";
+  std::istringstream lines(read_text(journal));
+  std::string line;
+  std::getline(lines, line);  // header
+  std::set<std::tuple<std::string, int, int>> seen;
+  int runs = 0;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_TRUE(seen.insert({j.at("controller").get<std::string>(), j.at("robots").get<int>(), j.at("run").get<int>()})
+                    .second) << "duplicate: " << line;
+    ++runs;
+  }
+  EXPECT_EQ(runs + 1, total_lines);
+}
+
+}  // namespace
