@@ -14,18 +14,20 @@ configure: deps
 build: configure
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
+# CTEST_ARGS: e.g. -E Behaviour to leave out the slow behaviour runs (the sanitizer build does).
 test: build
-	@ctest --preset $(PRESET) -j $(JOBS)
+	@ctest --preset $(PRESET) -j $(JOBS) $(CTEST_ARGS)
 
+# The main job: the paper's experiments (every controller x 1 and 2 robots), with statistics, into results/.
 run: build
-	./$(BUILD_DIR)/stigmergy run --scenario data/scenarios/paper.toml --controller random --seed 1 --out results/run
+	./$(BUILD_DIR)/stigmergy reproduce --scenario data/scenarios/paper.toml --jobs $(JOBS) --out results
 
 bench: build
 	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	./$(BUILD_DIR)/stigmergy bench --controller random --robots 2
 
 sanitize:
-	@$(MAKE) test PRESET=sanitize
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E Behaviour"
 
 clean:
 	rm -rf build build-debug build-sanitize

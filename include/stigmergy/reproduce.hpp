@@ -23,7 +23,7 @@ inline constexpr std::array<int, 2> kReproduceRobots{1, 2};
 // Runs per setting by default: `stigmergy reproduce` in about two minutes on two idle cores. Measured with
 // every run at the 1,440-minute cap (the model as of this writing): one run of each of the six settings costs
 // 7.3 s of CPU, so 30 runs take 30 x 7.3 / 2 = 110 s. Runs that reach one cluster early cost less.
-inline constexpr int kReproduceDefaultRuns = 30;
+inline constexpr int kReproduceDefaultRuns = 50;
 inline constexpr const char* kReproduceJournal = ".journal.jsonl";
 
 struct ReproduceSetting {
