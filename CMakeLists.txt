@@ -19,6 +19,9 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# Cairo draws the arena snapshots (PNG, SVG, PDF); the test suite reads PNGs back with it too.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Flags every target of ours shares. -ffp-contract=off: no fused multiply-add, so that Debug, Release
 # and any -march give the same bits (a determinism requirement, see docs/model.md).
@@ -41,7 +44,7 @@ endif()
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES})
 target_include_directories(stigmergy_core PUBLIC include PRIVATE src)
-target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO
   PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

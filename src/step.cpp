@@ -71,50 +71,69 @@ Velocity track(const Scenario& s, const World& w, Robot& r) {
   return saturate_wheels(u, s.robots.wheel_base_m, s.robots.max_wheel_speed_mps);
 }
 
-// Contacts (SPEC 1): penetration is removed along the contact normal, half each between robots; walls
-// last, so that no robot ever ends a step inside a wall. A few passes settle chains of contacts.
+// Contacts (SPEC 1): penetration is removed along the contact normal, half each between robots, and no
+// robot ever ends a step inside a wall. Walls first; then a push never goes through a wall: a robot against
+// one slides along it, and the share of the push that the wall stops goes to the other robot of the pair.
+// (Clamping to the walls after the pushes undoes them instead, and a robot pinned against a wall by another
+// then stays inside it.) Passes repeat until no pair overlaps, to settle chains of contacts.
 void resolve_contacts(const Scenario& s, World& w) {
-  constexpr int kPasses = 4;
+  // A jam of several robots settles geometrically, a pass at a time (14 passes at most in 20-robot runs of
+  // the immune navigator); the loop stops at the first pass without an overlap, so the bound costs nothing.
+  constexpr int kPasses = 64;
+  constexpr int kPairIterations = 64;  // a pair wedged between two walls separates geometrically
   const double R = s.robots.radius_m;
   const double min_d = 2.0 * R, min_d2 = min_d * min_d;
+  const double x_max = s.arena.width_m - R, y_max = s.arena.height_m - R;
   const int m = static_cast<int>(w.robots.size());
+  for (Robot& r : w.robots) {
+    const double x = std::clamp(r.x_m, R, x_max), y = std::clamp(r.y_m, R, y_max);
+    if (x != r.x_m || y != r.y_m) {
+      ++w.counters.wall_contacts;
+      r.x_m = x;
+      r.y_m = y;
+    }
+  }
+  // Moves r by `amount` along (ux, uy), sliding along any wall in the way; returns how far it got along it.
+  auto push = [&](Robot& r, double ux, double uy, double amount) {
+    const double x = r.x_m + amount * ux, y = r.y_m + amount * uy;
+    const double cx = std::clamp(x, R, x_max), cy = std::clamp(y, R, y_max);
+    const double got = cx == x && cy == y ? amount : (cx - r.x_m) * ux + (cy - r.y_m) * uy;
+    r.x_m = cx;
+    r.y_m = cy;
+    return got;
+  };
   for (int pass = 0; pass < kPasses; ++pass) {
+    // The grid must hold where the robots are now (after the move, or the last pass), or a pair that has
+    // just come into contact across a cell border is missed.
+    for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
     bool moved = false;
     for (int i = 0; i < m; ++i) {
       Robot& a = w.robots[i];
       w.robot_grid.for_each_near(a.x_m, a.y_m, min_d, [&](int j) {
         if (j <= i) return true;
         Robot& b = w.robots[j];
-        double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 >= min_d2) return true;
-        double d = std::sqrt(d2);
-        if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
-          dx = 1.0;
-          dy = 0.0;
-        } else {
-          dx /= d;
-          dy /= d;
+        for (int it = 0; it < kPairIterations; ++it) {
+          double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+          const double d2 = dx * dx + dy * dy;
+          if (d2 >= min_d2) break;
+          double d = std::sqrt(d2);
+          if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
+            dx = 1.0;
+            dy = 0.0;
+          } else {
+            dx /= d;
+            dy /= d;
+          }
+          // A hair more than the penetration, so that rounding never leaves the pair overlapping.
+          const double half = 0.5 * (min_d - d) + 1e-12;
+          const double got_a = push(a, -dx, -dy, half);
+          const double got_b = push(b, dx, dy, 2.0 * half - got_a);
+          if (got_a + got_b < 2.0 * half) push(a, -dx, -dy, 2.0 * half - got_a - got_b);
+          if (pass == 0 && it == 0) ++w.counters.robot_contacts;
+          moved = true;
         }
-        // A hair more than the penetration, so that rounding never leaves the pair overlapping.
-        const double push = 0.5 * (min_d - d) + 1e-12;
-        a.x_m -= push * dx;
-        a.y_m -= push * dy;
-        b.x_m += push * dx;
-        b.y_m += push * dy;
-        if (pass == 0) ++w.counters.robot_contacts;
-        moved = true;
         return true;
       });
-    }
-    for (Robot& r : w.robots) {
-      const double x = std::clamp(r.x_m, R, s.arena.width_m - R);
-      const double y = std::clamp(r.y_m, R, s.arena.height_m - R);
-      if (x != r.x_m || y != r.y_m) {
-        if (pass == 0) ++w.counters.wall_contacts;
-        r.x_m = x;
-        r.y_m = y;
-      }
     }
     if (!moved) break;
   }

@@ -1,5 +1,7 @@
 #include "test_world.hpp"
 
+#include <cmath>
+
 namespace stigmergy::testing {
 
 World hand_made_world(const Scenario& base, const std::vector<Pose>& robots,
@@ -16,6 +18,33 @@ World hand_made_world(const Scenario& base, const std::vector<Pose>& robots,
     w.puck_grid.insert(static_cast<int>(p), w.puck_x[p], w.puck_y[p]);
   }
   return w;
+}
+
+HandMade hand_made(const Scenario& base, const std::vector<Pose>& robots,
+                   const std::vector<std::pair<double, double>>& pucks) {
+  Scenario s = base;
+  s.pucks.count = static_cast<int>(pucks.size());
+  s.robots.count = static_cast<int>(robots.size());
+  s.robots.initial_poses = robots;
+  World w = hand_made_world(s, robots, pucks);
+  return {std::move(s), std::move(w)};
+}
+
+void hold_puck(World& w, int robot, int puck) {
+  w.puck_grid.remove(puck);
+  w.puck_holder[puck] = robot;
+  w.robots[robot].held_puck = puck;
+  gripper_point(w.derived, w.robots[robot], w.puck_x[puck], w.puck_y[puck]);
+}
+
+Robot robot_at(double x_m, double y_m, double theta_rad) {
+  Robot r;
+  r.x_m = x_m;
+  r.y_m = y_m;
+  r.theta_rad = theta_rad;
+  r.cos_theta = std::cos(theta_rad);
+  r.sin_theta = std::sin(theta_rad);
+  return r;
 }
 
 }  // namespace stigmergy::testing

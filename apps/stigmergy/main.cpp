@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, cli::Action>> commands;
   const cli::Action run = cli::add_run_command(app);
   const cli::Action bench = cli::add_bench_command(app);
+  const cli::Action reproduce = cli::add_reproduce_command(app);
+  const cli::Action plot = cli::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -33,6 +35,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("bench")) return bench();
+    if (app.got_subcommand("reproduce")) return reproduce();
+    if (app.got_subcommand("plot")) return plot();
     return 2;
   } catch (const InputError& e) {
     for (const Problem& p : e.problems()) std::fprintf(stderr, "stigmergy: error: %s\n", p.line().c_str());

@@ -6,8 +6,11 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "stigmergy/error.hpp"
 #include "stigmergy/experiment.hpp"
+#include "stigmergy/network_trace.hpp"
 #include "stigmergy/outputs.hpp"
+#include "run_pictures.hpp"
 
 namespace stigmergy::cli {
 
@@ -16,10 +19,22 @@ namespace {
 struct RunArgs {
   ScenarioOptions scenario;
   std::string out_dir;
+  std::string trace_file;
+  PictureOptions pictures;
 };
 
 int run(const RunArgs& args) {
   const Scenario s = args.scenario.build();  // all input checked before anything is written
+  if (!args.trace_file.empty() && !observe_network(*make_controller(s), {}))
+    throw InputError(Problem{"--trace", "", args.trace_file,
+                             fmt::format("needs a controller with an immune network (--controller immune), not {}",
+                                         s.controller)});
+  if (!args.trace_file.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(args.trace_file).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+      throw InputError(Problem{"--trace", "", args.trace_file, "its directory does not exist"});
+  }
+  RunPictures pictures(args.pictures, s, args.out_dir);  // checks its options
   if (!args.out_dir.empty()) prepare_output_dir(args.out_dir);
 
   std::string pucks;
@@ -27,6 +42,17 @@ int run(const RunArgs& args) {
   if (!args.out_dir.empty()) {
     pucks = kPucksCsvHeader;
     options.on_record = [&](const World& w, const MinuteRecord& r) { append_pucks_csv(pucks, w, r.minute); };
+  }
+  pictures.attach(options);
+  // --trace: every robot's network updates are recorded in memory and written once, after the run.
+  std::string trace;
+  if (!args.trace_file.empty()) {
+    trace = network_trace_header(static_cast<int>(s.network.antibodies.size()));
+    options.on_start = [&trace](World& w) {
+      for (int i = 0; i < static_cast<int>(w.robots.size()); ++i)
+        observe_network(*w.robots[i].controller,
+                        [&trace, i](const NetworkUpdate& u) { append_network_trace_row(trace, i, u); });
+    };
   }
   const auto start = std::chrono::steady_clock::now();
   const RunResult result = run_experiment(s, options);
@@ -63,7 +89,9 @@ int run(const RunArgs& args) {
     write_file_atomic((dir / "minutes.csv").string(), minutes_csv(result.minutes));
     write_file_atomic((dir / "pucks.csv").string(), pucks);
     write_file_atomic((dir / "run.json").string(), j.dump(2) + "\n");
+    pictures.write(result);
   }
+  if (!args.trace_file.empty()) write_file_atomic(args.trace_file, trace);
   return 0;
 }
 
@@ -73,8 +101,14 @@ Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one seeded experiment and print its summary");
   args->scenario.add_to(*cmd);
-  cmd->add_option("--out", args->out_dir, "Write minutes.csv, pucks.csv and run.json into this directory")
+  cmd->add_option("--out", args->out_dir,
+                  "Write minutes.csv, pucks.csv, robots.csv, trajectory.csv, puck_events.csv, run.json, curves and "
+                  "report.html into this directory")
       ->type_name("DIR");
+  args->pictures.add_to(*cmd);
+  cmd->add_option("--trace", args->trace_file,
+                  "Write one CSV row per immune network update (time, robot, pose, antigens, winner, a_i) to FILE")
+      ->type_name("FILE.csv");
   return [args] { return run(*args); };
 }
 

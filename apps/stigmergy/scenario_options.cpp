@@ -15,7 +15,12 @@ void ScenarioOptions::add_to(CLI::App& app, bool with_seed_and_cap) {
   app.add_option("--network", network_file, "Immune network file (TOML) for --controller immune")
       ->type_name("FILE");
   if (with_seed_and_cap) {
-    app.add_option("--seed", seed, "Base seed of every random draw (overrides the file)")->type_name("S");
+    // CLI11 would read "-1" into the unsigned seed as 2^64 - 1 without a word: refuse it by its sign.
+    app.add_option("--seed", seed, "Base seed of every random draw (overrides the file)")
+        ->type_name("S")
+        ->check([](const std::string& v) {
+          return v.find('-') == std::string::npos ? std::string() : fmt::format("{}: must be a non-negative integer", v);
+        });
     app.add_option("--max-minutes", max_minutes, "Cap on simulated minutes; a run reaching it is censored")
         ->type_name("M");
   }

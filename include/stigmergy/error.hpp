@@ -34,6 +34,7 @@ class ProblemList {
   void add(std::string key, std::string value, std::string allowed);
   void throw_if_any() const;
   bool empty() const { return problems_.empty(); }
+  bool has_key(const std::string& key) const;
   const std::string& where() const { return where_; }
 
  private:

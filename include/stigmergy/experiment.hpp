@@ -26,6 +26,10 @@ struct RunOptions {
   std::function<void(const World&, const MinuteRecord&)> on_record;
   // Called once on the fresh world, before the first step: attach observers to its controllers (--trace).
   std::function<void(World&)> on_start;
+  // Called at time 0 and after every `observe_every_steps` physics steps, between steps, never inside one
+  // (the replay's robot poses every second). 0 or no function: never.
+  int observe_every_steps = 0;
+  std::function<void(const World&)> on_observe;
 };
 
 struct RunResult {

@@ -14,10 +14,13 @@ RunResult run_experiment(const Scenario& s, const RunOptions& options) {
   if (options.on_start) options.on_start(w);
   RunResult result;
   const int n = s.pucks.count;
+  const int observe_every = options.on_observe ? options.observe_every_steps : 0;
+  if (observe_every > 0) options.on_observe(w);
   for (int minute = 0;; ++minute) {
     if (minute > 0) {
       for (int k = 0; k < w.derived.steps_per_record; ++k) {
         step(s, w);
+        if (observe_every > 0 && w.step % observe_every == 0) options.on_observe(w);
         if (options.check_invariants) {
           if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
         }

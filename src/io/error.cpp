@@ -32,6 +32,12 @@ void ProblemList::add(std::string key, std::string value, std::string allowed) {
   problems_.push_back({where_, std::move(key), std::move(value), std::move(allowed)});
 }
 
+bool ProblemList::has_key(const std::string& key) const {
+  for (const Problem& p : problems_)
+    if (p.key == key) return true;
+  return false;
+}
+
 void ProblemList::throw_if_any() const {
   if (!problems_.empty()) throw InputError(problems_);
 }
