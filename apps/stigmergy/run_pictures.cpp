@@ -1,0 +1,113 @@
+#include "run_pictures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "stigmergy/error.hpp"
+#include "stigmergy/outputs.hpp"
+
+namespace stigmergy::cli {
+
+void PictureOptions::add_to(CLI::App& app) {
+  app.add_option("--snapshots", snapshot_minutes,
+                 "Draw the arena at these minutes into --out as snapshot-MM.png and .svg (e.g. 0,6,11,16, as the "
+                 "paper's Fig. 5)")
+      ->delimiter(',')
+      ->type_name("M,...");
+  app.add_flag("--snapshot-sensors", snapshot_sensors,
+               "Draw each robot's IR sectors (filled when they see a wall or robot) and its concentration sectors "
+               "with their puck counts");
+  app.add_option("--snapshot-formats", snapshot_formats, "Formats of the snapshots: png, svg, pdf (default png,svg)")
+      ->type_name("LIST");
+  app.add_option("--trajectory-period", trajectory_period_s,
+                 "Seconds of simulated time between the robot poses of trajectory.csv, which report.html replays "
+                 "(default 1; 0: no trajectory and no replay)")
+      ->type_name("S");
+  app.add_flag("--no-figures", no_figures, "With --out: do not draw curves.png/svg (gnuplot not needed)");
+}
+
+RunPictures::RunPictures(const PictureOptions& options, const Scenario& s, const std::string& out_dir)
+    : options_(options), s_(s), out_dir_(out_dir) {
+  ProblemList problems("run");
+  if (!options.snapshot_minutes.empty() && out_dir.empty())
+    problems.add("--snapshots", fmt::format("{}", fmt::join(options.snapshot_minutes, ",")),
+                 "needs --out DIR to write the pictures into");
+  for (int m : options.snapshot_minutes)
+    if (m < 0) problems.add("--snapshots", fmt::format("{}", m), "minutes from 0");
+  try {
+    formats_ = parse_image_formats(options.snapshot_formats, "--snapshot-formats");
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) problems.add(p.where, p.value, p.allowed);
+  }
+  const double period = options.trajectory_period_s;
+  if (period != 0.0) {
+    // Every recorded minute must be a frame of the replay, so that its counter matches minutes.csv.
+    const double steps = period / s.motion.dt_s;
+    const double per_record = s.measure.record_period_s / s.motion.dt_s;
+    const long whole = std::lround(steps);
+    if (!std::isfinite(period) || period < 0 || whole < 1 || std::abs(steps - static_cast<double>(whole)) > 1e-6 ||
+        std::lround(per_record) % whole != 0)
+      problems.add("--trajectory-period", fmt::format("{}", period),
+                   fmt::format("0, or a whole number of physics steps ({} s) that divides the record period ({} s)",
+                               s.motion.dt_s, s.measure.record_period_s));
+    else
+      observe_every_steps_ = static_cast<int>(whole);
+  }
+  problems.throw_if_any();
+  if (!out_dir.empty() && !options.no_figures) require_gnuplot();
+}
+
+void RunPictures::attach(RunOptions& run) {
+  if (out_dir_.empty()) return;
+  auto previous = std::move(run.on_record);
+  run.on_record = [this, previous](const World& w, const MinuteRecord& r) {
+    if (previous) previous(w, r);
+    append_robots_csv(robots_csv_, w, r.minute);
+    const auto& wanted = options_.snapshot_minutes;
+    if (std::find(wanted.begin(), wanted.end(), r.minute) == wanted.end()) return;
+    SnapshotStyle style;
+    style.sensors = options_.snapshot_sensors;
+    for (ImageFormat f : formats_)
+      snapshots_[snapshot_file_name(r.minute, f)] = render_snapshot(s_, w, r.minute, f, style);
+  };
+  if (observe_every_steps_ > 0) {
+    run.observe_every_steps = observe_every_steps_;
+    run.on_observe = [this](const World& w) { replay_.observe(w, static_cast<double>(w.step) * s_.motion.dt_s); };
+  }
+}
+
+void RunPictures::write(const RunResult& result) {
+  if (out_dir_.empty()) return;
+  namespace fs = std::filesystem;
+  const fs::path dir(out_dir_);
+  write_file_atomic((dir / "robots.csv").string(), robots_csv_);
+  if (observe_every_steps_ > 0) {
+    write_file_atomic((dir / "trajectory.csv").string(), replay_.trajectory_csv());
+    write_file_atomic((dir / "puck_events.csv").string(), replay_.puck_events_csv());
+  } else {
+    // A replay from an earlier run would not match this one.
+    std::error_code ec;
+    fs::remove(dir / "trajectory.csv", ec);
+    fs::remove(dir / "puck_events.csv", ec);
+  }
+  // Pictures of an earlier run in this directory would be taken for this one's (the report lists them all).
+  static const std::regex kOldPicture(R"((snapshot-\d+\.(png|svg|pdf))|(curves\.(png|svg|gp)))");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (std::regex_match(name, kOldPicture) && !snapshots_.contains(name)) fs::remove(e.path());
+  }
+  for (const auto& [name, bytes] : snapshots_) write_file_atomic((dir / name).string(), bytes);
+  const int last = result.minutes.back().minute;
+  for (int m : options_.snapshot_minutes)
+    if (m > last)
+      std::fprintf(stderr, "stigmergy: note: snapshot at minute %d not drawn: the run ended at minute %d\n", m, last);
+  if (!options_.no_figures) write_run_figures(out_dir_);
+  write_report(out_dir_);
+}
+
+}  // namespace stigmergy::cli

@@ -1,0 +1,48 @@
+// The pictures of `stigmergy run --out`: snapshots at chosen minutes, the replay record (robots.csv,
+// trajectory.csv, puck_events.csv), the curves and report.html. Kept apart from run_command.cpp, which only
+// wires it in.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "stigmergy/experiment.hpp"
+#include "stigmergy/render.hpp"
+
+namespace stigmergy::cli {
+
+struct PictureOptions {
+  std::vector<int> snapshot_minutes;
+  bool snapshot_sensors = false;
+  std::string snapshot_formats = "png,svg";
+  double trajectory_period_s = kTrajectoryPeriodS;
+  bool no_figures = false;
+
+  void add_to(CLI::App& app);
+};
+
+class RunPictures {
+ public:
+  // Checks the options against the scenario and --out (throws InputError), before anything is written.
+  RunPictures(const PictureOptions& options, const Scenario& s, const std::string& out_dir);
+  // Chains its recorders onto the run's hooks, keeping those already set.
+  void attach(RunOptions& run);
+  // After the run, with run.json and minutes.csv written: the record files, the snapshots, the curves and
+  // report.html. Notes (snapshots not drawn) go to stderr.
+  void write(const RunResult& result);
+
+ private:
+  const PictureOptions& options_;
+  const Scenario& s_;
+  std::string out_dir_;
+  std::vector<ImageFormat> formats_;
+  int observe_every_steps_ = 0;
+  std::string robots_csv_ = kRobotsCsvHeader;
+  ReplayRecorder replay_;
+  std::map<std::string, std::string> snapshots_;  // file name -> bytes
+};
+
+}  // namespace stigmergy::cli

@@ -1,0 +1,82 @@
+#include "render/csv.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "stigmergy/error.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int Csv::find(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Csv::column(const std::string& name) const {
+  const int i = find(name);
+  if (i < 0) throw InputError(Problem{path, name, "", "a column of this name is needed"});
+  return i;
+}
+
+double Csv::number(std::size_t row, int column) const {
+  const std::string& cell = rows.at(row).at(column);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (ec != std::errc() || end != cell.data() + cell.size())
+    throw InputError(Problem{fmt::format("{}, row {}", path, row + 2), header.at(column), cell, "a number"});
+  return v;
+}
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(Problem{path, "", "", "cannot be read (missing?)"});
+  std::ostringstream text;
+  text << f.rdbuf();
+  return text.str();
+}
+
+Csv read_csv(const std::string& path) {
+  Csv csv;
+  csv.path = path;
+  std::istringstream in(read_whole_file(path));
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> cells = split(line);
+    if (csv.header.empty()) {
+      csv.header = std::move(cells);
+      continue;
+    }
+    if (cells.size() != csv.header.size())
+      throw InputError(Problem{fmt::format("{}, line {}", path, line_number), "", line,
+                               fmt::format("{} fields, as in the header", csv.header.size())});
+    csv.rows.push_back(std::move(cells));
+  }
+  if (csv.header.empty()) throw InputError(Problem{path, "", "", "is empty: a header line is needed"});
+  return csv;
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,327 @@
+// Curves like the paper's Figs. 6-9, drawn by gnuplot run as a subprocess on the CSV files. Each figure's
+// script is kept beside it and reads its data by a relative path, so that a user can restyle it and rerun
+// `gnuplot NAME.gp` in that directory.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "experiment/reproduce_journal.hpp"
+#include "render/csv.hpp"
+#include "stigmergy/error.hpp"
+#include "stigmergy/outputs.hpp"
+#include "stigmergy/render.hpp"
+#include "stigmergy/reproduce.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kGnuplotPackage = "gnuplot-nox";
+constexpr int kSampleRuns = 4;  // thin lines per setting: the paper's Figs. 6 and 7 show four experiments
+constexpr const char* kSampleRunsCsv = "sample_runs.csv";
+// One colour per robot count (1, 2, ...), as the paper's figures pair one and two robots.
+constexpr const char* kRobotColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t colon = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = dirs.substr(start, colon - start);
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+    start = colon + 1;
+  }
+  return {};
+}
+
+std::string gnuplot_path() {
+  const std::string path = find_on_path("gnuplot");
+  if (path.empty())
+    throw InputError(Problem{"gnuplot", "", "not found on PATH",
+                             fmt::format("the figures are drawn by gnuplot: install the Debian package {} "
+                                         "(apt-get install {}, or scripts/install-deps.sh)",
+                                         kGnuplotPackage, kGnuplotPackage)});
+  return path;
+}
+
+// Runs `gnuplot SCRIPT` with DIR as its working directory (the script's paths are relative to it). A failure
+// of a script we wrote, on data we wrote, is our fault: an internal error with gnuplot's message.
+void run_gnuplot(const std::string& dir, const std::string& script) {
+  const std::string gnuplot = gnuplot_path();
+  int err[2];
+  if (::pipe(err) != 0) throw std::runtime_error(fmt::format("pipe: {}", std::strerror(errno)));
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(fmt::format("fork: {}", std::strerror(errno)));
+  if (pid == 0) {
+    ::close(err[0]);
+    ::dup2(err[1], STDERR_FILENO);
+    const int null = ::open("/dev/null", O_RDWR);
+    if (null >= 0) {
+      ::dup2(null, STDIN_FILENO);
+      ::dup2(null, STDOUT_FILENO);
+    }
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const char* argv[] = {"gnuplot", script.c_str(), nullptr};
+    ::execv(gnuplot.c_str(), const_cast<char* const*>(argv));
+    ::_exit(127);
+  }
+  ::close(err[1]);
+  std::string message;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t got = ::read(err[0], buffer, sizeof buffer);
+    if (got > 0)
+      message.append(buffer, static_cast<std::size_t>(got));
+    else if (got == 0 || errno != EINTR)
+      break;
+  }
+  ::close(err[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(fmt::format("gnuplot {} in {} failed (status {}): {}", script, dir,
+                                         WIFEXITED(status) ? WEXITSTATUS(status) : -1, message));
+}
+
+std::string gp_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// The terminals, shared by every script: one loop draws the PNG and the SVG from the same commands.
+std::string terminal_loop_head(const std::string& name, int width, int height) {
+  return fmt::format(
+      "do for [format in \"png svg\"] {{\n"
+      "  if (format eq \"png\") {{\n"
+      "    set terminal pngcairo size {0},{1} enhanced font \"DejaVu Sans,12\" linewidth 1.2\n"
+      "  }} else {{\n"
+      "    set terminal svg size {0},{1} enhanced font \"DejaVu Sans,12\" linewidth 1.2 background rgb \"white\"\n"
+      "  }}\n"
+      "  set output \"{2}.\" . format\n",
+      width, height, name);
+}
+
+constexpr const char* kCommonStyle =
+    "set datafile separator comma\n"
+    "set encoding utf8\n"
+    "set border 3 lw 1.2\n"
+    "set tics nomirror out scale 0.6\n"
+    "set grid xtics ytics lc rgb \"#e4e4e4\" lw 1 dt 1\n"
+    "set key noopaque samplen 2.5 spacing 1.15\n"
+    "set xlabel \"time (min)\"\n";
+
+void write_script(const fs::path& path, const std::string& text) { write_file_atomic(path.string(), text); }
+
+}  // namespace
+
+void require_gnuplot() { (void)gnuplot_path(); }
+
+void write_run_figures(const std::string& dir) {
+  require_gnuplot();
+  const fs::path d(dir);
+  const Csv minutes = read_csv((d / "minutes.csv").string());
+  (void)minutes.column("minute"), (void)minutes.column("clusters"), (void)minutes.column("largest_cluster");
+  std::string title = "one run";
+  int pucks = 0;
+  if (fs::exists(d / "run.json")) {
+    const Scenario s = recorded_scenario(dir);
+    title = fmt::format("{}, {} robot{}, seed {}", controller_display_name(s.controller), s.robots.count,
+                        s.robots.count == 1 ? "" : "s", s.seed);
+    pucks = s.pucks.count;
+  }
+  std::string gp = fmt::format(
+      "# curves.gp: the number of clusters and the largest cluster against time, from minutes.csv (as the\n"
+      "# paper's Figs. 6-9 (a) and (b)). Written by stigmergy; restyle it and run `gnuplot curves.gp` in this\n"
+      "# directory to redraw curves.png and curves.svg.\n"
+      "{}"
+      "figure_title = {}\n"
+      "pucks = {}\n",
+      kCommonStyle, gp_string(title), pucks);
+  gp += terminal_loop_head("curves", 760, 680);
+  gp += fmt::format(
+      "  set multiplot layout 2,1 title figure_title font \",14\" margins 0.1,0.96,0.1,0.9 spacing 0,0.1\n"
+      "  set xrange [0:*]\n"
+      "  set ylabel \"number of clusters\"\n"
+      "  set yrange [0:*]\n"
+      "  set label 1 \"(a)\" at graph 0.01,1.07 font \",13\"\n"
+      "  plot \"minutes.csv\" using \"minute\":\"clusters\" with linespoints lw 2 pt 7 ps 0.35 lc rgb \"{}\" notitle\n"
+      "  set ylabel \"largest cluster (pucks)\"\n"
+      "  if (pucks > 0) {{ set yrange [0:pucks * 1.05] }} else {{ set yrange [0:*] }}\n"
+      "  set label 1 \"(b)\" at graph 0.01,1.07 font \",13\"\n"
+      "  if (pucks > 0) {{\n"
+      "    set label 2 sprintf(\"all %d pucks\", pucks) at graph 0.99, first pucks right offset 0,0.8 tc rgb "
+      "\"#666666\"\n"
+      "    plot \"minutes.csv\" using \"minute\":\"largest_cluster\" with linespoints lw 2 pt 7 ps 0.35 lc rgb \"{}\" "
+      "notitle, \\\n"
+      "      pucks with lines dt 2 lw 1.2 lc rgb \"#888888\" notitle\n"
+      "    unset label 2\n"
+      "  }} else {{\n"
+      "    plot \"minutes.csv\" using \"minute\":\"largest_cluster\" with linespoints lw 2 pt 7 ps 0.35 lc rgb \"{}\" "
+      "notitle\n"
+      "  }}\n"
+      "  unset label 1\n"
+      "  unset multiplot\n"
+      "  unset output\n"
+      "}}\n",
+      kRobotColours[0], kRobotColours[1], kRobotColours[1]);
+  write_script(d / "curves.gp", gp);
+  run_gnuplot(dir, "curves.gp");
+}
+
+namespace {
+
+// sample_runs.csv from the sweep's journal: the first few runs of each setting, minute by minute, one block
+// per run (gnuplot breaks a line at a blank line). Returns false when there is no journal to read.
+bool write_sample_runs(const fs::path& d) {
+  const fs::path journal = d / kReproduceJournal;
+  if (!fs::exists(journal)) return fs::exists(d / kSampleRunsCsv);
+  JournalContents contents;
+  try {
+    contents = read_journal(journal.string());
+  } catch (const InputError&) {
+    return fs::exists(d / kSampleRunsCsv);  // a damaged journal costs only the thin lines
+  }
+  std::vector<const ReproduceRun*> runs;
+  for (const ReproduceRun& r : contents.runs) runs.push_back(&r);
+  std::sort(runs.begin(), runs.end(), [](const ReproduceRun* a, const ReproduceRun* b) {
+    return std::tie(a->controller, a->robots, a->run) < std::tie(b->controller, b->robots, b->run);
+  });
+  std::string out = "controller,robots,run,minute,clusters,largest_cluster\n";
+  std::map<std::pair<std::string, int>, int> taken;
+  for (const ReproduceRun* r : runs) {
+    if (taken[{r->controller, r->robots}]++ >= kSampleRuns) continue;
+    for (std::size_t m = 0; m < r->clusters.size(); ++m)
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", r->controller, r->robots, r->run, m,
+                     r->clusters[m], r->largest[m]);
+    out += "\n";
+  }
+  if (runs.empty()) return false;
+  write_file_atomic((d / kSampleRunsCsv).string(), out);
+  return true;
+}
+
+struct Measure {
+  std::string file;    // clusters, largest
+  std::string prefix;  // column prefix in curves.csv
+  std::string sample;  // column in sample_runs.csv
+  std::string title, ylabel, key;
+};
+
+}  // namespace
+
+void write_reproduce_figures(const std::string& dir) {
+  require_gnuplot();
+  const fs::path d(dir);
+  const Csv curves = read_csv((d / "curves.csv").string());
+  const int c_col = curves.column("controller"), r_col = curves.column("robots");
+  const int m_col = curves.column("minute");
+  // Settings in the order of the design, then any other the file holds.
+  std::vector<std::string> controllers;
+  std::map<std::string, std::set<int>> robots_of;
+  int runs_per_setting = 0;
+  const int running_col = curves.find("running");
+  for (std::size_t i = 0; i < curves.rows.size(); ++i) {
+    const std::string& c = curves.rows[i][c_col];
+    if (std::find(controllers.begin(), controllers.end(), c) == controllers.end()) controllers.push_back(c);
+    robots_of[c].insert(static_cast<int>(curves.number(i, r_col)));
+    if (running_col >= 0 && curves.number(i, m_col) == 0.0)
+      runs_per_setting = std::max(runs_per_setting, static_cast<int>(curves.number(i, running_col)));
+  }
+  std::stable_sort(controllers.begin(), controllers.end(), [](const std::string& a, const std::string& b) {
+    auto rank = [](const std::string& c) {
+      const auto it = std::find(kReproduceControllers.begin(), kReproduceControllers.end(), c);
+      return static_cast<int>(it - kReproduceControllers.begin());
+    };
+    return rank(a) < rank(b);
+  });
+  if (controllers.empty()) throw InputError(Problem{curves.path, "", "", "holds no rows to draw"});
+  const bool samples = write_sample_runs(d);
+
+  const std::vector<Measure> measures{
+      {"clusters", "clusters", "clusters", "Number of clusters", "number of clusters", "right top"},
+      {"largest", "largest", "largest_cluster", "Largest cluster", "largest cluster (pucks)", "right bottom"}};
+  for (const Measure& m : measures) {
+    for (const char* stat : {"_median", "_p10", "_p90"}) (void)curves.column(m.prefix + stat);
+    const int panels = static_cast<int>(controllers.size());
+    std::string gp = fmt::format(
+        "# {0}.gp: {1} against time for each setting of the sweep, from curves.csv: the median of the runs\n"
+        "# (thick) and the band from their 10th to 90th percentile{2} (as the paper's Figs. 6-9). Finished\n"
+        "# runs hold their final value. Written by stigmergy; restyle it and run `gnuplot {0}.gp` in this\n"
+        "# directory to redraw {0}.png and {0}.svg.\n"
+        "{3}"
+        "# A value of one setting, NaN for the other rows (gnuplot leaves NaN points out).\n"
+        "setting(c, r, v) = (strcol(\"controller\") eq c && column(\"robots\") == r) ? v : NaN\n",
+        m.file, m.title,
+        samples ? fmt::format("; thin lines: the first {} runs of each setting, from {}", kSampleRuns, kSampleRunsCsv)
+                : "",
+        kCommonStyle);
+    gp += terminal_loop_head(m.file, std::max(560, 400 * panels), 470);
+    gp += fmt::format("  set multiplot layout 1,{} title {} font \",14\"\n", panels,
+                      gp_string(fmt::format("{}: median and 10-90% of {}", m.title,
+                                            runs_per_setting > 0 ? fmt::format("{} runs per setting", runs_per_setting)
+                                                                 : std::string("the runs"))));
+    gp += fmt::format("  set ylabel {}\n  set key {}\n  set xrange [0:*]\n", gp_string(m.ylabel), m.key);
+    // One y scale for every panel, so that the controllers compare at a glance; from the data, so that the
+    // script stays right for a new curves.csv.
+    gp += fmt::format("  stats \"curves.csv\" using \"{}_p90\" nooutput\n  ymax = STATS_max\n", m.prefix);
+    if (samples)
+      gp += fmt::format("  stats \"{}\" using \"{}\" nooutput\n  ymax = (STATS_max > ymax) ? STATS_max : ymax\n",
+                        kSampleRunsCsv, m.sample);
+    gp += "  set yrange [0:ymax * 1.05]\n";
+    for (int p = 0; p < panels; ++p) {
+      const std::string& c = controllers[p];
+      gp += fmt::format("  set title {}\n", gp_string(controller_display_name(c)));
+      if (p == 1) gp += "  unset ylabel\n";
+      std::vector<std::string> terms;
+      int k = 0;
+      for (int r : robots_of[c]) {
+        const char* colour = kRobotColours[k++ % std::size(kRobotColours)];
+        const std::string who = fmt::format("\"{}\", {}", c, r);
+        terms.push_back(fmt::format(
+            "\"curves.csv\" using (setting({0}, column(\"minute\"))):(setting({0}, column(\"{1}_p10\"))):"
+            "(setting({0}, column(\"{1}_p90\"))) with filledcurves fs transparent solid 0.18 noborder lc rgb "
+            "\"{2}\" notitle",
+            who, m.prefix, colour));
+        if (samples)
+          terms.push_back(
+              fmt::format("\"{3}\" using (setting({0}, column(\"minute\"))):(setting({0}, column(\"{1}\"))) with lines "
+                          "lw 0.6 lc rgb \"{2}\" notitle",
+                          who, m.sample, colour, kSampleRunsCsv));
+      }
+      k = 0;
+      for (int r : robots_of[c]) {
+        const char* colour = kRobotColours[k++ % std::size(kRobotColours)];
+        terms.push_back(
+            fmt::format("\"curves.csv\" using (setting(\"{0}\", {1}, column(\"minute\"))):(setting(\"{0}\", {1}, "
+                        "column(\"{2}_median\"))) with lines lw 2.5 lc rgb \"{3}\" title \"{1} robot{4}\"",
+                        c, r, m.prefix, colour, r == 1 ? "" : "s"));
+      }
+      gp += "  plot " + fmt::format("{}", fmt::join(terms, ", \\\n       ")) + "\n";
+    }
+    gp += "  unset multiplot\n  unset output\n}\n";
+    write_script(d / (m.file + ".gp"), gp);
+    run_gnuplot(dir, m.file + ".gp");
+  }
+}
+
+}  // namespace stigmergy
