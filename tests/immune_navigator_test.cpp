@@ -142,7 +142,28 @@ TEST_F(Navigator, ACorneredRobotKeepsTurningBackOnTheSameSide) {
   EXPECT_DOUBLE_EQ(cmd.heading_rad, 2 * first);
 }
 
-TEST_F(Navigator, AfterTheBackUpTheWinnersActionIsAnchoredAgain) {
+TEST_F(Navigator, AfterTheBackUpARandomTurnThenTheNetworkResumes) {
+  c->decide(readings(0.0, kGoalAhead, kFree, false, 10.0), rng, cmd);
+  ASSERT_EQ(updates.back().winner, 9);
+  const std::size_t before = updates.size();
+  cmd.motion = Motion::kStop;
+  Readings after = readings(0.0, kGoalAhead, kFree, false, 12.0);
+  after.backup_ended = true;
+  c->decide(after, rng, cmd);
+  ASSERT_EQ(cmd.motion, Motion::kTurn);  // docs/model.md, change 2
+  EXPECT_LE(cmd.turn_left_rad, kPi / 2);
+  EXPECT_EQ(updates.size(), before);  // the network is not consulted during the turn
+  cmd.turn_left_rad = 0.0;
+  c->decide(readings(0.5, kGoalAhead, kFree, false, 12.5), rng, cmd);
+  EXPECT_EQ(updates.size(), before + 1);
+  EXPECT_EQ(cmd.motion, Motion::kTrack);
+  EXPECT_EQ(cmd.t0_s, 12.5);
+}
+
+TEST_F(Navigator, AfterTheBackUpTheWinnersActionIsAnchoredAgainUnderSpecOriginal) {
+  s.behaviour.random_turn_after_backup = false;
+  c = make_immune_navigator(s);
+  SetUp();
   c->decide(readings(0.0, kGoalAhead, kFree, false, 10.0), rng, cmd);
   ASSERT_EQ(updates.back().winner, 9);
   cmd.motion = Motion::kStop;  // what the end of Rule 2's back-up leaves

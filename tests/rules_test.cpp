@@ -129,7 +129,29 @@ TEST_F(RulesFixture, Rule5OutranksGoalNoneToo) {
   EXPECT_FALSE(cmd.drop_allowed);
 }
 
-TEST_F(RulesFixture, AfterTheBackUpGoalFollowingSimplyResumes) {
+TEST_F(RulesFixture, AfterTheBackUpARandomTurnThenGoalFollowing) {
+  // The default (docs/model.md, change 2): a random turn on the spot, U(0, 90 degrees), then Rules 3/4.
+  c->decide(readings(0.0, {0, 3, 9, 9, 9}, true), rng, cmd);
+  cmd.motion = Motion::kStop;
+  Readings after = readings(0.01, {0, 3, 9, 9, 9});
+  after.backup_ended = true;
+  c->decide(after, rng, cmd);
+  ASSERT_EQ(cmd.motion, Motion::kTurn);
+  EXPECT_EQ(std::abs(cmd.turn_rate_radps), s.behaviour.turn_rate_radps);
+  EXPECT_GT(cmd.turn_left_rad, 0.0);
+  EXPECT_LE(cmd.turn_left_rad, kPi / 2);
+  Readings during = readings(0.3, {0, 3, 9, 9, 9});
+  c->decide(during, rng, cmd);
+  EXPECT_EQ(cmd.motion, Motion::kTurn);  // the turn runs to its end
+  cmd.turn_left_rad = 0.0;
+  c->decide(during, rng, cmd);
+  EXPECT_EQ(cmd.motion, Motion::kTrack);  // then goal following: the minimum, S2
+  EXPECT_DOUBLE_EQ(cmd.heading_rad, 0.3 + kPi / 4);
+}
+
+TEST_F(RulesFixture, AfterTheBackUpGoalFollowingSimplyResumesUnderSpecOriginal) {
+  s.behaviour.random_turn_after_backup = false;
+  c = make_rules(s);
   c->decide(readings(0.0, {0, 3, 9, 9, 9}, true), rng, cmd);  // S3..S5 tie for the max
   cmd.motion = Motion::kStop;  // what the end of Rule 2's back-up leaves
   Readings after = readings(0.01, {0, 3, 9, 9, 9});  // dropped: now the minimum, S2
