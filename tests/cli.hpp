@@ -1,0 +1,32 @@
+// Helpers for tests of the real `stigmergy` binary (its path is the compile definition STIGMERGY_BINARY).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace stigmergy::testing {
+
+struct CliResult {
+  int status = -1;  // the exit status, or -1 when the program did not exit normally
+  std::string out, err;
+};
+
+// Runs the binary with `args` (each quoted for the shell), capturing stdout and stderr through files in
+// `scratch`.
+CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch);
+
+std::string read_file(const std::filesystem::path& path);
+void write_file(const std::filesystem::path& path, const std::string& content);
+
+// A fresh scratch directory per test (CTest runs tests in parallel processes), removed afterwards.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  std::filesystem::path scratch_;
+};
+
+}  // namespace stigmergy::testing
