@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "stigmergy/render.hpp"
 #include "stigmergy/reproduce.hpp"
 
 namespace stigmergy::cli {
@@ -105,6 +106,7 @@ struct ReproduceArgs {
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string out_dir = "results";
   bool resume = false;
+  bool figures = true;
 };
 
 int reproduce_command(const ReproduceArgs& args) {
@@ -113,6 +115,7 @@ int reproduce_command(const ReproduceArgs& args) {
   ScenarioOptions scenario = args.scenario;
   scenario.controller = std::string(kReproduceControllers[0]);
   o.base = scenario.build();  // all input checked before anything is written
+  if (args.figures) require_gnuplot();  // a missing gnuplot fails before hours of runs, not after
   o.runs = args.runs;
   o.jobs = args.jobs;
   o.out_dir = args.out_dir;
@@ -142,6 +145,9 @@ int reproduce_command(const ReproduceArgs& args) {
                  outcome.resumed_runs + outcome.computed_runs, outcome.total_runs, journal.c_str());
     return 128 + (signal ? signal : SIGINT);  // the shell's convention for a death by signal
   }
+  // The figures (median and 10-90% bands, a few runs as thin lines) and report.html, from the files just
+  // written: the same code as `stigmergy plot DIR`.
+  if (args.figures) plot_output_dir(args.out_dir, PlotOptions{});
   const double capacity_s = outcome.wall_s * outcome.jobs;
   fmt::print("reproduce: {} runs ({} resumed, {} computed) in {:.1f} s on {} workers; simulation {:.1f} s = {:.0f}% "
              "of wall x workers ({:.1f} s of CPU); results in {}\n",
@@ -174,6 +180,8 @@ Action add_reproduce_command(CLI::App& app) {
   cmd->add_option("--seed", args->scenario.seed, "Base seed; each run's seed is derived from it")->type_name("S");
   cmd->add_option("--out", args->out_dir, "Output directory (default results/)")->type_name("DIR");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
+  cmd->add_flag("!--no-figures", args->figures,
+                "Skip the figures and report.html (which need gnuplot); redraw them later with stigmergy plot DIR");
   return [args] { return reproduce_command(*args); };
 }
 
