@@ -25,13 +25,16 @@ int bench(const BenchArgs& args) {
     throw InputError(Problem{"--sim-seconds", "", fmt::format("{}", args.sim_seconds), "must be in (0, 1e7]"});
   if (args.repeats < 1 || args.repeats > 1000)
     throw InputError(Problem{"--repeats", "", fmt::format("{}", args.repeats), "must be in [1, 1000]"});
-  Scenario s = args.scenario.build();
+  Scenario s;
   if (args.scale) {
-    Scenario base = args.scenario.scenario_file.empty() ? paper_scenario() : load_scenario(args.scenario.scenario_file);
-    base.controller = s.controller;
-    base.network = s.network;
-    s = scale_to_robots(base, s.robots.count);
+    // Validate the base scenario as given, then scale it: 200 robots do not fit the paper's arena.
+    ScenarioOptions base_options = args.scenario;
+    base_options.robots.reset();
+    const Scenario base = base_options.build();
+    s = scale_to_robots(base, args.scenario.robots.value_or(base.robots.count));
     validate(s);
+  } else {
+    s = args.scenario.build();
   }
   std::vector<double> speeds;
   for (int k = 0; k < args.repeats; ++k) speeds.push_back(measure_speed(s, args.sim_seconds, static_cast<std::uint64_t>(k)));
