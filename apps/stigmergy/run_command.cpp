@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/experiment.hpp"
+#include "stigmergy/invariants.hpp"
 #include "stigmergy/network_trace.hpp"
 #include "stigmergy/outputs.hpp"
 #include "run_pictures.hpp"
@@ -19,6 +20,7 @@ namespace {
 struct RunArgs {
   ScenarioOptions scenario;
   std::string out_dir;
+  bool check_invariants = kInvariantsByDefault;
   std::string trace_file;
   PictureOptions pictures;
 };
@@ -39,6 +41,7 @@ int run(const RunArgs& args) {
 
   std::string pucks;
   RunOptions options;
+  options.check_invariants = args.check_invariants;
   if (!args.out_dir.empty()) {
     pucks = kPucksCsvHeader;
     options.on_record = [&](const World& w, const MinuteRecord& r) { append_pucks_csv(pucks, w, r.minute); };
@@ -101,6 +104,10 @@ Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one seeded experiment and print its summary");
   args->scenario.add_to(*cmd);
+  cmd->add_flag("--check-invariants,!--no-check-invariants", args->check_invariants,
+                "Check after every step that pucks are conserved, each has at most one holder, robots are inside "
+                "the arena and apart, and every value is finite; a violation stops with exit 1 (default: on in "
+                "Debug builds)");
   cmd->add_option("--out", args->out_dir,
                   "Write minutes.csv, pucks.csv, robots.csv, trajectory.csv, puck_events.csv, run.json, curves and "
                   "report.html into this directory")
