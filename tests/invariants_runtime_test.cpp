@@ -10,17 +10,26 @@
 namespace stigmergy {
 namespace {
 
+// The scenario of the hand-made world below: two robots, two pucks.
+Scenario small_scenario() {
+  Scenario s = paper_scenario();
+  s.pucks.count = 2;
+  s.robots.count = 2;
+  s.robots.initial_poses = {{0.3, 0.3, 0.0}, {0.6, 0.6, 0.0}};
+  return s;
+}
+
 World two_robots(const Scenario& s) {
-  return testing::hand_made_world(s, {{0.3, 0.3, 0.0}, {0.6, 0.6, 0.0}}, {{0.45, 0.45}, {0.2, 0.7}});
+  return testing::hand_made_world(s, s.robots.initial_poses, {{0.45, 0.45}, {0.2, 0.7}});
 }
 
 TEST(CheckInvariants, AHandMadeWorldHolds) {
-  const Scenario s = paper_scenario();
+  const Scenario s = small_scenario();
   EXPECT_EQ(check_invariants(s, two_robots(s)), "");
 }
 
 TEST(CheckInvariants, FindsOverlappingRobots) {
-  const Scenario s = paper_scenario();
+  const Scenario s = small_scenario();
   World w = two_robots(s);
   w.robots[1].x_m = 0.35;
   w.robots[1].y_m = 0.3;
@@ -28,21 +37,21 @@ TEST(CheckInvariants, FindsOverlappingRobots) {
 }
 
 TEST(CheckInvariants, FindsARobotInsideAWall) {
-  const Scenario s = paper_scenario();
+  const Scenario s = small_scenario();
   World w = two_robots(s);
   w.robots[0].x_m = 0.01;
   EXPECT_NE(check_invariants(s, w).find("inside a wall"), std::string::npos);
 }
 
 TEST(CheckInvariants, FindsANaN) {
-  const Scenario s = paper_scenario();
+  const Scenario s = small_scenario();
   World w = two_robots(s);
   w.puck_y[1] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(check_invariants(s, w).find("puck 1"), std::string::npos);
 }
 
 TEST(CheckInvariants, FindsAPuckWithTwoStories) {
-  const Scenario s = paper_scenario();
+  const Scenario s = small_scenario();
   World w = two_robots(s);
   w.puck_holder[0] = 1;  // says robot 1 holds it; robot 1 holds nothing
   EXPECT_NE(check_invariants(s, w).find("holder"), std::string::npos);
