@@ -31,8 +31,15 @@ void write_file(const std::filesystem::path& path, const std::string& content) {
 CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
   const std::filesystem::path out = scratch / "cli.stdout", err = scratch / "cli.stderr";
   std::string command = shell_quote(STIGMERGY_BINARY);
-  for (const std::string& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string());
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on `" >" + std::string`.
+  for (const std::string& a : args) {
+    command += ' ';
+    command += shell_quote(a);
+  }
+  command += " >";
+  command += shell_quote(out.string());
+  command += " 2>";
+  command += shell_quote(err.string());
   const int raw = std::system(command.c_str());
   CliResult r;
   r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
