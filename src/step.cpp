@@ -102,11 +102,12 @@ void resolve_contacts(const Scenario& s, World& w) {
     r.y_m = cy;
     return got;
   };
-  for (int pass = 0; pass < kPasses; ++pass) {
+  bool moved = true;
+  for (int pass = 0; pass < kPasses && moved; ++pass) {
     // The grid must hold where the robots are now (after the move, or the last pass), or a pair that has
     // just come into contact across a cell border is missed.
     for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
-    bool moved = false;
+    moved = false;
     for (int i = 0; i < m; ++i) {
       Robot& a = w.robots[i];
       w.robot_grid.for_each_near(a.x_m, a.y_m, min_d, [&](int j) {
@@ -135,9 +136,10 @@ void resolve_contacts(const Scenario& s, World& w) {
         return true;
       });
     }
-    if (!moved) break;
   }
-  for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
+  // After a pass without overlaps the grid is already current; only a jam that used every pass moved since.
+  if (moved)
+    for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
 }
 
 // Where a released or carried puck lies: at the scoop centre, but never through a wall (the gripper
