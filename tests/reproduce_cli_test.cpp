@@ -1,7 +1,5 @@
 // `stigmergy reproduce` through the real binary (STIGMERGY_BINARY): the files do not depend on --jobs, each
 // has its header, and bad options or a mismatched journal are bad input (exit 2).
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -13,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,51 +20,21 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kResultFiles{"runs.csv",     "curves.csv", "summary.csv", "comparisons.csv",
                                             "summary.json", "claims.md"};
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using stigmergy::testing::CliTest;
+using Result = stigmergy::testing::CliResult;
 
-struct Result {
-  int status = -1;
-  std::string err;
-};
+std::string read_text(const fs::path& p) { return stigmergy::testing::read_file(p); }
 
-// Runs the binary with `args`, stdout and stderr to files in `dir`; returns the exit status.
-Result run_binary(const std::vector<std::string>& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string command = std::string("'") + STIGMERGY_BINARY + "'";
-  for (const std::string& a : args) command += " '" + a + "'";
-  command += " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int raw = std::system(command.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.err = read_text(err);
-  return r;
-}
-
-class ReproduceCli : public ::testing::Test {
+class ReproduceCli : public CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    scratch_ = fs::temp_directory_path() / ("stigmergy-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(scratch_);
-  }
   // A small sweep: 3 runs per setting, capped at 20 minutes.
   Result small(const std::string& out, const std::string& jobs, std::vector<std::string> extra = {},
                const std::string& cap = "20") {
     std::vector<std::string> args{"reproduce", "--runs", "3", "--max-minutes", cap, "--jobs", jobs, "--out",
                                   (scratch_ / out).string()};
     args.insert(args.end(), extra.begin(), extra.end());
-    return run_binary(args, scratch_);
+    return stigmergy::testing::run_cli(args, scratch_);
   }
-  fs::path scratch_;
 };
 
 TEST_F(ReproduceCli, FilesAreByteIdenticalForOneAndTwoWorkers) {
@@ -141,7 +111,7 @@ TEST_F(ReproduceCli, BadOptionsAndAMismatchedJournalAreBadInput) {
   const Result again = small("out", "2", {"--resume"});
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.err.find("resuming:"), std::string::npos);
-  EXPECT_NE(read_text(scratch_ / "stdout.txt").find("0 computed"), std::string::npos);
+  EXPECT_NE(again.out.find("0 computed"), std::string::npos);
   EXPECT_EQ(read_text(scratch_ / "out" / "summary.json"), before);
 }
 

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "cli.hpp"
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -77,17 +79,8 @@ bool wait_for_lines(const fs::path& journal, int lines, pid_t pid) {
   return false;
 }
 
-class ReproduceResume : public ::testing::Test {
+class ReproduceResume : public stigmergy::testing::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    scratch_ = fs::temp_directory_path() / ("stigmergy-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(scratch_);
-  }
   // 3 runs per setting, capped at 200 minutes: long enough for a kill to land in the middle.
   std::vector<std::string> sweep(const std::string& out, const std::string& jobs, bool resume) const {
     std::vector<std::string> args{"reproduce", "--runs",      "3", "--max-minutes", "200", "--seed", "5",
@@ -98,7 +91,6 @@ class ReproduceResume : public ::testing::Test {
   int run(const std::vector<std::string>& args) {
     return wait_for(spawn(args, scratch_ / "stdout.txt", scratch_ / "stderr.txt"));
   }
-  fs::path scratch_;
 };
 
 TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
