@@ -2,6 +2,7 @@
 // has its header, and bad options or a mismatched journal are bad input (exit 2).
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -44,6 +45,33 @@ TEST_F(ReproduceCli, FilesAreByteIdenticalForOneAndTwoWorkers) {
     const std::string a = read_text(scratch_ / "j1" / name), b = read_text(scratch_ / "j2" / name);
     EXPECT_FALSE(a.empty()) << name;
     EXPECT_EQ(a, b) << name << " differs between --jobs 1 and --jobs 2";
+  }
+}
+
+// FNV-1a 64 of the six result files, in kResultFiles order, of
+//   reproduce --runs 2 --max-minutes 30 --seed 11 --no-figures
+// The same value with --jobs 1, 2 and 8, and in every build type: CI runs this test in the Release build and
+// again in the Debug build with sanitizers, so both must give these bits (-ffp-contract=off, docs/model.md).
+// It changes whenever the physics, a sensor, a controller or the statistics change on purpose; a failing test
+// prints the new value.
+constexpr std::uint64_t kPinnedReproduceHash = 0x1bd5112d6b3e998eULL;
+
+std::uint64_t fnv1a_files(const fs::path& dir) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const std::string& name : kResultFiles)
+    for (const char c : read_text(dir / name)) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return h;
+}
+
+TEST_F(ReproduceCli, PinnedHashIsTheSameForOneTwoAndEightWorkers) {
+  for (const char* jobs : {"1", "2", "8"}) {
+    const std::string out = std::string("jobs") + jobs;
+    const Result r = stigmergy::testing::run_cli({"reproduce", "--runs", "2", "--max-minutes", "30", "--seed", "11",
+                                                  "--no-figures", "--jobs", jobs, "--out", (scratch_ / out).string()},
+                                                 scratch_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(fnv1a_files(scratch_ / out), kPinnedReproduceHash)
+        << "--jobs " << jobs << ": 0x" << std::hex << fnv1a_files(scratch_ / out);
   }
 }
 
