@@ -11,6 +11,7 @@ endif()
 
 option(STIGMERGY_WERROR "Treat warnings as errors" OFF)
 option(STIGMERGY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STIGMERGY_TSAN "Build with ThreadSanitizer (for the parallel reproduce runner)" OFF)
 option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
 option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
@@ -35,6 +36,14 @@ if(STIGMERGY_SANITIZE)
   target_compile_options(stigmergy_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
   target_link_options(stigmergy_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(STIGMERGY_TSAN)
+  if(STIGMERGY_SANITIZE)
+    message(FATAL_ERROR "ThreadSanitizer cannot be combined with AddressSanitizer: use one preset or the other")
+  endif()
+  target_compile_options(stigmergy_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(stigmergy_flags INTERFACE -fsanitize=thread)
 endif()
 
 if(STIGMERGY_FUZZ)

@@ -1,9 +1,9 @@
 # The commands users run. CMake presets do the real work (CMakePresets.json).
 PRESET ?= release
 JOBS   ?= 2
-BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,$(if $(filter debug,$(PRESET)),build-debug,build))
+BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,$(if $(filter debug,$(PRESET)),build-debug,$(if $(filter tsan,$(PRESET)),build-tsan,build)))
 
-.PHONY: deps configure build test run bench sanitize fuzz clean
+.PHONY: deps configure build test run bench sanitize tsan fuzz clean
 
 deps:
 	@scripts/install-deps.sh
@@ -29,8 +29,12 @@ bench: build
 sanitize:
 	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E Behaviour"
 
+# ThreadSanitizer on the tests of the parallel reproduce runner (in process and through the binary).
+tsan:
+	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R Reproduce"
+
 clean:
-	rm -rf build build-debug build-sanitize
+	rm -rf build build-debug build-sanitize build-tsan build-fuzz
 
 # Bounded libFuzzer runs of the scenario and network parsers (FUZZ_SECONDS per target, default 60).
 fuzz: deps

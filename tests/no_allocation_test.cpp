@@ -27,6 +27,10 @@ void* counted_alloc(std::size_t size, std::size_t align) {
 }  // namespace
 
 // Every replaceable form, so that no allocation slips past the count (C++17 [new.delete]).
+// GCC 12 with -fsanitize=thread inlines these into gtest's `new TestClass` and then warns that free() meets
+// a pointer from operator new: a false alarm, since this operator new is counted_alloc, i.e. malloc.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   if (void* p = counted_alloc(size, 0)) return p;
   throw std::bad_alloc();
@@ -57,6 +61,7 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::fre
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace stigmergy {
 namespace {
