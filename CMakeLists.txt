@@ -75,6 +75,15 @@ if(STIGMERGY_BUILD_TESTS)
   add_dependencies(stigmergy_tests stigmergy)
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
+  # The fuzz targets' seed corpora (data/ and fuzz/corpus/, merged from earlier fuzz runs) and every crash a fuzz run ever found, replayed as ordinary tests.
+  foreach(target scenario network)
+    add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
+    target_link_libraries(fuzz_replay_${target} PRIVATE stigmergy_core)
+  endforeach()
+  add_test(NAME FuzzReplay.scenario COMMAND fuzz_replay_scenario ${CMAKE_SOURCE_DIR}/data/scenarios
+    ${CMAKE_SOURCE_DIR}/fuzz/corpus/scenario    ${CMAKE_SOURCE_DIR}/fuzz/regressions/scenario)
+  add_test(NAME FuzzReplay.network COMMAND fuzz_replay_network ${CMAKE_SOURCE_DIR}/data/networks
+    ${CMAKE_SOURCE_DIR}/fuzz/corpus/network    ${CMAKE_SOURCE_DIR}/fuzz/regressions/network)
 endif()
 
 if(STIGMERGY_BUILD_BENCH)

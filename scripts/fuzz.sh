@@ -1,18 +1,30 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for a bounded time on a seed corpus
-# made from data/. A crash leaves its input in build-fuzz/crashes/ and fails this script.
+# made from data/, fuzz/corpus/ (a merged corpus of earlier runs) and fuzz/regressions/. A crash leaves its input in build-fuzz/crashes/ and fails this script;
+# once fixed, the input goes into fuzz/regressions/<target>/, where the test suite replays it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-60}
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "${JOBS:-2}"
+cmake --build --preset fuzz -j "${JOBS:-2}" --target fuzz_scenario fuzz_network
 mkdir -p build-fuzz/crashes
+total=0
 for target in scenario network; do
   corpus=build-fuzz/corpus-$target
   mkdir -p "$corpus"
-  if [ "$target" = scenario ]; then cp data/scenarios/*.toml "$corpus"/; else cp data/networks/*.toml "$corpus"/ 2>/dev/null || true; fi
-  cp fuzz/corpus/$target/* "$corpus"/ 2>/dev/null || true
+  if [ "$target" = scenario ]; then cp data/scenarios/*.toml "$corpus"/; else cp data/networks/*.toml "$corpus"/; fi
+  cp fuzz/corpus/$target/* "$corpus"/
+  find fuzz/regressions/$target -type f ! -name .gitkeep -exec cp {} "$corpus"/ \;
   echo "fuzz: $target for ${seconds}s"
-  ./build-fuzz/fuzz_$target "$corpus" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
-    -artifact_prefix=build-fuzz/crashes/$target- -print_final_stats=1 2>&1 | tail -n 12
+  log=build-fuzz/fuzz-$target.log
+  if ! ./build-fuzz/fuzz_$target "$corpus" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+      -artifact_prefix=build-fuzz/crashes/$target- -print_final_stats=1 >"$log" 2>&1; then
+    tail -n 40 "$log"
+    echo "fuzz: $target crashed; the input is in build-fuzz/crashes/ (fix it, then add it to fuzz/regressions/$target/)" >&2
+    exit 1
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  total=$((total + runs))
+  echo "fuzz: $target: $runs executions, 0 crashes"
 done
+echo "fuzz: $total executions in all, 0 crashes"
