@@ -1,6 +1,6 @@
 // An interrupted `stigmergy reproduce` resumes without recomputing or duplicating a run, and ends with the
 // same files, byte for byte, as a sweep that was never interrupted: after SIGKILL (with a torn last journal
-// line), and after SIGINT (a clean stop, exit 130).
+// line), after SIGINT (a clean stop, exit 130), and after several SIGKILLs in a row at random moments.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -88,6 +89,11 @@ class ReproduceResume : public stigmergy::testing::CliTest {
     if (resume) args.push_back("--resume");
     return args;
   }
+  std::vector<std::string> quick(const std::string& out) const {
+    std::vector<std::string> args = sweep(out, "2", true);
+    args.push_back("--no-figures");
+    return args;
+  }
   int run(const std::vector<std::string>& args) {
     return wait_for(spawn(args, scratch_ / "stdout.txt", scratch_ / "stderr.txt"));
   }
@@ -142,6 +148,67 @@ TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
     ++runs;
   }
   EXPECT_EQ(runs + 1, total_lines);
+}
+
+// A journal with every run exactly once, each line whole; returns the number of runs.
+int journalled_runs(const fs::path& journal) {
+  std::istringstream lines(read_text(journal));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_NE(line.find("stigmergy_reproduce_journal"), std::string::npos) << line;
+  std::set<std::tuple<std::string, int, int>> seen;
+  while (std::getline(lines, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_TRUE(seen.insert({j.at("controller").get<std::string>(), j.at("robots").get<int>(), j.at("run").get<int>()})
+                    .second) << "duplicate: " << line;
+  }
+  return static_cast<int>(seen.size());
+}
+
+TEST_F(ReproduceResume, SeveralKillsAtRandomMomentsLoseNothing) {
+  // The reference, and its wall time: the kills land at random moments within it.
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(quick("whole")), 0) << read_text(scratch_ / "stderr.txt");
+  const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int total_runs = journalled_runs(scratch_ / "whole" / ".journal.jsonl");
+
+  // Each attempt resumes what the last one left and is killed after a random delay in [0, whole_s / 4]: on
+  // average an eighth of the sweep each time, so most kills land in the middle of something (a run, a journal
+  // append, the header, the final files).
+  const fs::path dir = scratch_ / "cut", journal = dir / ".journal.jsonl";
+  std::mt19937 moments(20261213);
+  std::uniform_real_distribution<double> delay_s(0.0, whole_s / 4);
+  int kills = 0;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const pid_t pid = spawn(quick("cut"), scratch_ / "kill-out.txt", scratch_ / "kill-err.txt");
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay_s(moments)));
+    ::kill(pid, SIGKILL);
+    const int status = wait_for(pid);
+    if (status == 0) break;  // it finished before the kill
+    ASSERT_EQ(status, 128 + SIGKILL) << read_text(scratch_ / "kill-err.txt");
+    ++kills;
+    // A killed sweep leaves whole journal lines, but for at most a torn last one (discarded on resume).
+    if (fs::exists(journal)) {
+      std::istringstream lines(read_text(journal));
+      std::vector<std::string> whole;
+      for (std::string line; std::getline(lines, line);) whole.push_back(line);
+      if (!whole.empty() && !read_text(journal).ends_with('\n')) whole.pop_back();
+      for (const std::string& line : whole)
+        EXPECT_TRUE(nlohmann::json::accept(line)) << "kill " << kills << ": a broken line before the end: " << line;
+    }
+  }
+  EXPECT_GE(kills, 3) << "too few kills landed before the sweep ended";
+  RecordProperty("kills", kills);
+
+  // The last resume runs to the end: the same six files, byte for byte; every run journalled once; and no
+  // temporary file left behind.
+  ASSERT_EQ(run(quick("cut")), 0) << read_text(scratch_ / "stderr.txt");
+  for (const std::string& name : kResultFiles)
+    EXPECT_EQ(read_text(dir / name), read_text(scratch_ / "whole" / name)) << name << " differs after " << kills
+                                                                           << " kills";
+  EXPECT_EQ(journalled_runs(journal), total_runs);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".tmp") << "left behind: " << e.path();
 }
 
 }  // namespace
