@@ -123,6 +123,9 @@ int reproduce_command(const ReproduceArgs& args) {
   o.stop = &g_stop;
   ProgressPrinter printer;
   o.on_progress = [&](const ReproduceProgress& p) { printer(p); };
+  // The figures (median and 10-90% bands, a few runs as thin lines) and report.html, from the files just
+  // written: the same code as `stigmergy plot DIR`.
+  if (args.figures) o.on_files = [](const std::string& dir) { plot_output_dir(dir, PlotOptions{}); };
   o.on_note = [&](const std::string& text) {
     printer.finish();
     std::fprintf(stderr, "stigmergy: note: %s\n", text.c_str());
@@ -145,9 +148,6 @@ int reproduce_command(const ReproduceArgs& args) {
                  outcome.resumed_runs + outcome.computed_runs, outcome.total_runs, journal.c_str());
     return 128 + (signal ? signal : SIGINT);  // the shell's convention for a death by signal
   }
-  // The figures (median and 10-90% bands, a few runs as thin lines) and report.html, from the files just
-  // written: the same code as `stigmergy plot DIR`.
-  if (args.figures) plot_output_dir(args.out_dir, PlotOptions{});
   const double capacity_s = outcome.wall_s * outcome.jobs;
   fmt::print("reproduce: {} runs ({} resumed, {} computed) in {:.1f} s on {} workers; simulation {:.1f} s = {:.0f}% "
              "of wall x workers ({:.1f} s of CPU); results in {}\n",

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -11,6 +12,7 @@
 #include "stigmergy/invariants.hpp"
 #include "stigmergy/network_trace.hpp"
 #include "stigmergy/outputs.hpp"
+#include "stigmergy/staged_output.hpp"
 #include "run_pictures.hpp"
 
 namespace stigmergy::cli {
@@ -37,7 +39,9 @@ int run(const RunArgs& args) {
       throw InputError(Problem{"--trace", "", args.trace_file, "its directory does not exist"});
   }
   RunPictures pictures(args.pictures, s, args.out_dir);  // checks its options
-  if (!args.out_dir.empty()) prepare_output_dir(args.out_dir);
+  // Every file of --out is written into a staging directory and moved into place only when all are written.
+  std::optional<StagedOutput> staged;
+  if (!args.out_dir.empty()) staged.emplace(args.out_dir);
 
   std::string pucks;
   RunOptions options;
@@ -73,7 +77,7 @@ int run(const RunArgs& args) {
 
   if (!args.out_dir.empty()) {
     namespace fs = std::filesystem;
-    const fs::path dir(args.out_dir);
+    const fs::path dir(staged->dir());
     nlohmann::ordered_json j;
     j["scenario"] = to_json(s);
     j["controller"] = s.controller;
@@ -92,7 +96,8 @@ int run(const RunArgs& args) {
     write_file_atomic((dir / "minutes.csv").string(), minutes_csv(result.minutes));
     write_file_atomic((dir / "pucks.csv").string(), pucks);
     write_file_atomic((dir / "run.json").string(), j.dump(2) + "\n");
-    pictures.write(result);
+    pictures.write(result, staged->dir());
+    staged->commit(is_run_picture);
   }
   if (!args.trace_file.empty()) write_file_atomic(args.trace_file, trace);
   return 0;

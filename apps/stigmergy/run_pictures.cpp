@@ -81,33 +81,27 @@ void RunPictures::attach(RunOptions& run) {
   }
 }
 
-void RunPictures::write(const RunResult& result) {
+bool is_run_picture(const std::string& name) {
+  static const std::regex kPicture(R"((snapshot-\d+\.(png|svg|pdf))|(curves\.(png|svg|gp))|trajectory\.csv|puck_events\.csv)");
+  return std::regex_match(name, kPicture);
+}
+
+void RunPictures::write(const RunResult& result, const std::string& out) {
   if (out_dir_.empty()) return;
   namespace fs = std::filesystem;
-  const fs::path dir(out_dir_);
+  const fs::path dir(out);
   write_file_atomic((dir / "robots.csv").string(), robots_csv_);
   if (observe_every_steps_ > 0) {
     write_file_atomic((dir / "trajectory.csv").string(), replay_.trajectory_csv());
     write_file_atomic((dir / "puck_events.csv").string(), replay_.puck_events_csv());
-  } else {
-    // A replay from an earlier run would not match this one.
-    std::error_code ec;
-    fs::remove(dir / "trajectory.csv", ec);
-    fs::remove(dir / "puck_events.csv", ec);
-  }
-  // Pictures of an earlier run in this directory would be taken for this one's (the report lists them all).
-  static const std::regex kOldPicture(R"((snapshot-\d+\.(png|svg|pdf))|(curves\.(png|svg|gp)))");
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (std::regex_match(name, kOldPicture) && !snapshots_.contains(name)) fs::remove(e.path());
   }
   for (const auto& [name, bytes] : snapshots_) write_file_atomic((dir / name).string(), bytes);
   const int last = result.minutes.back().minute;
   for (int m : options_.snapshot_minutes)
     if (m > last)
       std::fprintf(stderr, "stigmergy: note: snapshot at minute %d not drawn: the run ended at minute %d\n", m, last);
-  if (!options_.no_figures) write_run_figures(out_dir_);
-  write_report(out_dir_);
+  if (!options_.no_figures) write_run_figures(out);
+  write_report(out);
 }
 
 }  // namespace stigmergy::cli

@@ -24,15 +24,19 @@ struct PictureOptions {
   void add_to(CLI::App& app);
 };
 
+// A file of --out that belongs to one run only and must go when a later run into the same directory does not
+// write it again: the report would take an earlier run's snapshot or replay for this one's.
+bool is_run_picture(const std::string& name);
+
 class RunPictures {
  public:
   // Checks the options against the scenario and --out (throws InputError), before anything is written.
   RunPictures(const PictureOptions& options, const Scenario& s, const std::string& out_dir);
   // Chains its recorders onto the run's hooks, keeping those already set.
   void attach(RunOptions& run);
-  // After the run, with run.json and minutes.csv written: the record files, the snapshots, the curves and
-  // report.html. Notes (snapshots not drawn) go to stderr.
-  void write(const RunResult& result);
+  // After the run, with run.json and minutes.csv written into `dir` (the staging directory of --out): the
+  // record files, the snapshots, the curves and report.html. Notes (snapshots not drawn) go to stderr.
+  void write(const RunResult& result, const std::string& dir);
 
  private:
   const PictureOptions& options_;

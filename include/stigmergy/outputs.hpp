@@ -21,10 +21,12 @@ std::string minutes_csv(const std::vector<MinuteRecord>& minutes);
 void append_pucks_csv(std::string& out, const World& w, int minute);
 inline constexpr const char* kPucksCsvHeader = "minute,puck,x_m,y_m,held_by\n";
 
-// Creates the directory if needed; throws InputError when it cannot be made or written.
-void prepare_output_dir(const std::string& dir);
+// Creates the directory if needed; throws InputError when it cannot be made or written. True when it was
+// created here.
+bool prepare_output_dir(const std::string& dir);
 
-// Writes `content` to `path` through `path.tmp` and a rename.
+// Writes `content` to `path` through `path.tmp`, fsync and a rename; a failed write (a full disk) removes
+// the temporary file, leaves `path` as it was, and throws InputError naming the file and the system's reason.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 }  // namespace stigmergy

@@ -58,6 +58,9 @@ struct ReproduceOptions {
   double progress_period_s = 0.25;
   std::function<void(const ReproduceProgress&)> on_progress;  // called from the calling thread
   std::function<void(const std::string&)> on_note;             // skipped controllers, resumed runs
+  // Called once every run is done, with the directory where the result files are staged (the journal linked
+  // in): what it writes there (the figures, report.html) is moved into out_dir with them.
+  std::function<void(const std::string& dir)> on_files;
 };
 
 struct ReproduceOutcome {

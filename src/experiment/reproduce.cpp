@@ -21,6 +21,7 @@
 #include "stigmergy/experiment.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/rng.hpp"
+#include "stigmergy/staged_output.hpp"
 
 namespace stigmergy {
 
@@ -269,13 +270,27 @@ ReproduceOutcome reproduce(const ReproduceOptions& o) {
   outcome.complete = outcome.resumed_runs + outcome.computed_runs == outcome.total_runs;
   if (!outcome.complete) return outcome;
   const ReproduceFiles files = make_reproduce_files(o.base, o.runs, settings);
-  const std::filesystem::path dir(o.out_dir);
+  // All result files (and the figures, through on_files) are staged and moved into place together: a full
+  // disk part way leaves the directory as it was, with the journal whole, for --resume.
+  StagedOutput staged(o.out_dir);
+  const std::filesystem::path dir(staged.dir());
   write_file_atomic((dir / "runs.csv").string(), files.runs_csv);
   write_file_atomic((dir / "curves.csv").string(), files.curves_csv);
   write_file_atomic((dir / "summary.csv").string(), files.summary_csv);
   write_file_atomic((dir / "comparisons.csv").string(), files.comparisons_csv);
   write_file_atomic((dir / "summary.json").string(), files.summary_json);
   write_file_atomic((dir / "claims.md").string(), files.claims_md);
+  if (o.on_files) {
+    // The figures' thin lines come from the journal: a hard link shows it in the staging directory for free.
+    namespace fs = std::filesystem;
+    const fs::path link = dir / kReproduceJournal;
+    std::error_code ec;
+    fs::create_hard_link(journal_path, link, ec);
+    if (ec) fs::copy_file(journal_path, link, ec);
+    o.on_files(staged.dir());
+    fs::remove(link, ec);
+  }
+  staged.commit();
   return outcome;
 }
 

@@ -1,5 +1,11 @@
 #include "stigmergy/outputs.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -91,34 +97,54 @@ void append_pucks_csv(std::string& out, const World& w, int minute) {
     fmt::format_to(std::back_inserter(out), "{},{},{},{},{}\n", minute, p, w.puck_x[p], w.puck_y[p], w.puck_holder[p]);
 }
 
-void prepare_output_dir(const std::string& dir) {
+bool prepare_output_dir(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(Problem{"--out", "", dir, "a file is in the way: the output must be a directory"});
-  fs::create_directories(dir, ec);
+  const bool created = fs::create_directories(dir, ec);
   if (ec) throw InputError(Problem{"--out", "", dir, fmt::format("cannot create the directory: {}", ec.message())});
-  const fs::path probe = fs::path(dir) / ".stigmergy-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f) throw InputError(Problem{"--out", "", dir, "the directory is not writable"});
+  // access() is not enough: root passes it on a read-only file system; a real file is the only sure test.
+  const std::string probe = (fs::path(dir) / ".stigmergy-write-test").string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const int e = errno;
+    if (created) fs::remove(dir, ec);
+    throw InputError(Problem{"--out", "", dir, fmt::format("the directory is not writable: {}", std::strerror(e))});
   }
-  fs::remove(probe, ec);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return created;
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw InputError(Problem{path, "", "", "cannot be written"});
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) {
-    std::remove(tmp.c_str());
-    throw InputError(Problem{path, "", "", "write failed (disk full?)"});
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(Problem{path, "", "", fmt::format("cannot be written: {}", std::strerror(errno))});
+  const char* p = content.data();
+  std::size_t left = content.size();
+  int error = 0;
+  while (left > 0 && error == 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = n < 0 ? errno : ENOSPC;
+      break;
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  // Durable before the rename, so that a crash never leaves an empty file under the final name.
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(tmp.c_str());
+    throw InputError(Problem{path, "", "", fmt::format("write failed: {}", std::strerror(error))});
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(Problem{path, "", "", "cannot be renamed into place"});
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw InputError(Problem{path, "", "", fmt::format("cannot be renamed into place: {}", std::strerror(e))});
   }
 }
 
