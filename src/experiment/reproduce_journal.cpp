@@ -129,7 +129,8 @@ JournalContents read_journal(const std::string& path) {
 JournalWriter::JournalWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) fail(path, fmt::format("cannot be opened for writing: {}", std::strerror(errno)));
-  if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
+  size_ = static_cast<off_t>(keep_bytes);
+  if (::ftruncate(fd_, size_) != 0 || ::lseek(fd_, size_, SEEK_SET) < 0) {
     const int e = errno;
     ::close(fd_);
     fail(path, fmt::format("cannot be truncated: {}", std::strerror(e)));
@@ -142,17 +143,30 @@ JournalWriter::~JournalWriter() {
 
 void JournalWriter::append(const std::string& line) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  if (!broken_.empty()) fail(path_, broken_);
   const char* p = line.data();
   std::size_t left = line.size();
+  int error = 0;
   while (left > 0) {
     const ssize_t n = ::write(fd_, p, left);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail(path_, fmt::format("write failed: {}", std::strerror(errno)));
+    if (n <= 0) {
+      error = n < 0 ? errno : ENOSPC;
+      break;
+    }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
   // Durable before the run counts as done: a power cut then loses at most the line being written.
-  if (::fsync(fd_) != 0) fail(path_, fmt::format("fsync failed: {}", std::strerror(errno)));
+  if (error == 0 && ::fsync(fd_) != 0) error = errno;
+  if (error != 0) {
+    // Cut the torn line off, so that the journal stays whole lines for --resume. Should even that fail, the
+    // torn line stays last (resume discards it), since nothing is appended after it.
+    broken_ = fmt::format("write failed: {}; the runs journalled before are kept for --resume", std::strerror(error));
+    if (::ftruncate(fd_, size_) == 0) ::lseek(fd_, size_, SEEK_SET);
+    fail(path_, broken_);
+  }
+  size_ += static_cast<off_t>(line.size());
 }
 
 }  // namespace stigmergy

@@ -45,11 +45,16 @@ class JournalWriter {
   ~JournalWriter();
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
+  // Appends one whole line and fsyncs it. A failed write (a full disk) cuts the file back to the end of the
+  // last whole line and throws InputError; every later append throws too, so that no line ever follows a torn
+  // one.
   void append(const std::string& line);
 
  private:
   std::string path_;
   int fd_ = -1;
+  off_t size_ = 0;        // the end of the last whole line
+  std::string broken_;    // why an earlier append failed, or empty
   std::mutex mutex_;
 };
 
