@@ -1,100 +1,382 @@
 // Bad input through the real binary, one row per case (after Box2D's test_invalid_input.c): exit status 2,
-// a stderr line naming the key and the offending value, nothing on stdout, and no output written.
+// exactly the expected stderr lines (each naming the file or option, the line, the key, the value and what is
+// allowed), nothing on stdout, and every file that existed before left as it was (nothing new written).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "cli.hpp"
+#include "experiment/reproduce_journal.hpp"
+#include "stigmergy/reproduce.hpp"
 
 namespace stigmergy {
 namespace {
 
+namespace fs = std::filesystem;
 using testing::CliTest;
 using testing::read_file;
 using testing::run_cli;
 using testing::write_file;
 
-// In `body`, `args` and `lines`, {file} stands for the scenario file's path and {dir} for the scratch
-// directory.
+// What a row needs in the scratch directory before the program runs.
+enum class Setup {
+  kNone,
+  kJournal,              // {dir}/res/.journal.jsonl holds the row's `journal` text
+  kJournalIsADirectory,  // {dir}/res/.journal.jsonl is a directory
+  kReadOnlyDir,          // {dir}/ro exists with mode 0555 (the program runs unprivileged when the test is root)
+};
+
+// In `body`, `args`, `lines` and `journal`, {file} stands for the scenario file's path, {dir} for the scratch
+// directory and {fingerprint} for the journal fingerprint of the paper scenario with seed 5 and cap 20.
 struct BadInput {
   const char* name;
-  const char* body;               // the scenario file's text; nullptr: no file is written
-  std::vector<std::string> args;  // the command line, subcommand first; "--scenario {file}" comes first
-                                  // when there is a body, and "run" gets "--out {dir}/out" unless given one
-  std::vector<std::vector<std::string>> lines;  // each: substrings that one stderr line must all contain
+  const char* body;                // the scenario file's text; nullptr: no file is written
+  std::vector<std::string> args;   // the command line, subcommand first; "--scenario {file}" comes first
+                                   // when there is a body, and "run" gets "--out {dir}/out" unless given one
+  std::vector<std::string> lines;  // stderr, exactly: each line after its "stigmergy: error: "
+  Setup setup = Setup::kNone;
+  const char* journal = nullptr;
 };
+
+// The journal rows resume this sweep.
+#define RESUME \
+  "reproduce", "--resume", "--runs", "3", "--seed", "5", "--max-minutes", "20", "--no-figures", "--out", "{dir}/res"
+#define HEADER                                                                                            \
+  R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})" \
+  "\n"
 
 const std::vector<BadInput>& cases() {
   static const std::vector<BadInput> rows{
       // Values out of range, with the value as the program printed it.
-      {"NegativeRadius", "[robots]\nradius_m = -0.01\n", {"run"}, {{"{file}", "robots.radius_m = -0.01"}}},
-      {"ZeroRadius", "[pucks]\nradius_m = 0\n", {"run"}, {{"{file}", "pucks.radius_m = 0"}}},
-      {"NaN", "[robots]\nspeed_mps = nan\n", {"run"}, {{"robots.speed_mps = nan", "finite"}}},
-      {"Infinity", "[arena]\nwidth_m = inf\n", {"run"}, {{"arena.width_m = inf", "finite"}}},
-      {"MinusInfinity", "[sensors]\nir_range_m = -inf\n", {"run"}, {{"sensors.ir_range_m = -inf"}}},
-      {"MorePucksThanFitOnTheGrid", "[pucks]\ncount = 5000\n", {"run"}, {{"pucks.count = 5000", "at most"}}},
-      {"MorePucksThanFitAtRandom", "[pucks]\ncount = 2000\nlayout = \"random\"\n", {"run"}, {{"pucks.count = 2000"}}},
-      {"ZeroPucks", "[pucks]\ncount = 0\n", {"run"}, {{"pucks.count = 0"}}},
-      {"SpeedAboveTheWheelLimit", "[robots]\nspeed_mps = 0.2\n", {"run"}, {{"robots.speed_mps = 0.2", "0.13"}}},
-      {"DecisionPeriodNotAMultipleOfDt", "[motion]\ndecision_period_s = 0.015\n", {"run"},
-       {{"motion.decision_period_s = 0.015", "dt_s = 0.01"}}},
-      {"RecordPeriodNotAMultipleOfDt", "[measure]\nrecord_period_s = 60.005\n", {"run"},
-       {{"measure.record_period_s = 60.005"}}},
-      {"NegativeSeedInFile", "seed = -1\n", {"run"}, {{"seed = -1"}}},
+      {"NegativeRadius",
+       "[robots]\nradius_m = -0.01\n",
+       {"run"},
+       {"{file}: robots.radius_m = -0.01: must be a finite number in (0, 1] (line 2)"}},
+      {"ZeroRadius",
+       "[pucks]\nradius_m = 0\n",
+       {"run"},
+       {"{file}: pucks.radius_m = 0: must be a finite number in (0, 1] (line 2)"}},
+      {"NaN",
+       "[robots]\nspeed_mps = nan\n",
+       {"run"},
+       {"{file}: robots.speed_mps = nan: must be a finite number in (0, 100] (line 2)"}},
+      {"Infinity",
+       "[arena]\nwidth_m = inf\n",
+       {"run"},
+       {"{file}: arena.width_m = inf: must be a finite number in (0, 1000] (line 2)"}},
+      {"MinusInfinity",
+       "[sensors]\nir_range_m = -inf\n",
+       {"run"},
+       {"{file}: sensors.ir_range_m = -inf: must be a finite number in [0, 1000000] (line 2)"}},
+      {"MorePucksThanFitOnTheGrid",
+       "[pucks]\ncount = 5000\n",
+       {"run"},
+       {"{file}: pucks.count = 5000: more pucks than fit on a grid in a 0.9 x 0.9 m arena with radius 0.015 m (at most "
+        "841) (line 2)"}},
+      {"MorePucksThanFitAtRandom",
+       "[pucks]\ncount = 2000\nlayout = \"random\"\n",
+       {"run"},
+       {"{file}: pucks.count = 2000: more pucks than fit a random layout (their discs may cover at most 40% of the "
+        "arena) (line 2)"}},
+      {"ZeroPucks",
+       "[pucks]\ncount = 0\n",
+       {"run"},
+       {"{file}: pucks.count = 0: must be an integer in [1, 100000] (line 2)"}},
+      {"SpeedAboveTheWheelLimit",
+       "[robots]\nspeed_mps = 0.2\n",
+       {"run"},
+       {"{file}: robots.speed_mps = 0.2: must not exceed robots.max_wheel_speed_mps = 0.13 (line 2)"}},
+      {"DecisionPeriodNotAMultipleOfDt",
+       "[motion]\ndecision_period_s = 0.015\n",
+       {"run"},
+       {"{file}: motion.decision_period_s = 0.015: must be a positive whole number of physics steps (dt_s = 0.01) "
+        "(line 2)"}},
+      {"RecordPeriodNotAMultipleOfDt",
+       "[measure]\nrecord_period_s = 60.005\n",
+       {"run"},
+       {"{file}: measure.record_period_s = 60.005: must be a positive whole number of physics steps (dt_s = 0.01) "
+        "(line 2)"}},
+      {"NegativeSeedInFile", "seed = -1\n", {"run"}, {"{file}: seed = -1: must be a non-negative integer (line 1)"}},
       // Keys and types.
-      {"UnknownKey", "colour = \"red\"\n", {"run"}, {{"colour = \"red\"", "unknown key", "line 1"}}},
-      {"UnknownTableKey", "[robots]\ncount = 2\ncolour = 1\n", {"run"}, {{"robots.colour = 1", "unknown key", "line 3"}}},
-      {"UnknownTable", "[robot]\ncount = 2\n", {"run"}, {{"robot = a table", "unknown key"}}},
-      {"WrongTypeStringForInteger", "[robots]\ncount = \"two\"\n", {"run"}, {{"robots.count = \"two\"", "integer"}}},
-      {"WrongTypeFloatForInteger", "[robots]\ncount = 2.5\n", {"run"}, {{"robots.count = 2.5", "integer"}}},
-      {"WrongTypeStringForNumber", "[arena]\nwidth_m = \"wide\"\n", {"run"}, {{"arena.width_m = \"wide\"", "number"}}},
-      {"WrongTypeNumberForTable", "robots = 3\n", {"run"}, {{"robots = 3", "table"}}},
-      {"UnknownLayout", "[pucks]\nlayout = \"hex\"\n", {"run"}, {{"pucks.layout = \"hex\"", "grid, random"}}},
-      {"UnknownGains", "[motion]\ngains = \"fast\"\n", {"run"}, {{"motion.gains = \"fast\""}}},
-      {"WrongSectorCount", "[sensors]\nsector_centres_deg = [90, 0]\n", {"run"},
-       {{"sensors.sector_centres_deg = 2 values"}}},
-      {"UnknownControllerInFile", "controller = \"nope\"\n", {"run"}, {{"{file}", "controller = nope", "random"}}},
+      {"UnknownKey", "colour = \"red\"\n", {"run"}, {"{file}: colour = \"red\": unknown key (line 1)"}},
+      {"UnknownTableKey",
+       "[robots]\ncount = 2\ncolour = 1\n",
+       {"run"},
+       {"{file}: robots.colour = 1: unknown key (line 3)"}},
+      {"UnknownTable", "[robot]\ncount = 2\n", {"run"}, {"{file}: robot = a table: unknown key (line 1)"}},
+      {"WrongTypeStringForInteger",
+       "[robots]\ncount = \"two\"\n",
+       {"run"},
+       {"{file}: robots.count = \"two\": must be an integer (line 2)"}},
+      {"WrongTypeFloatForInteger",
+       "[robots]\ncount = 2.5\n",
+       {"run"},
+       {"{file}: robots.count = 2.5: must be an integer (line 2)"}},
+      {"WrongTypeStringForNumber",
+       "[arena]\nwidth_m = \"wide\"\n",
+       {"run"},
+       {"{file}: arena.width_m = \"wide\": must be a number (line 2)"}},
+      {"WrongTypeNumberForTable", "robots = 3\n", {"run"}, {"{file}: robots = 3: must be a table (line 1)"}},
+      {"UnknownLayout",
+       "[pucks]\nlayout = \"hex\"\n",
+       {"run"},
+       {"{file}: pucks.layout = \"hex\": one of grid, random"}},
+      {"UnknownGains",
+       "[motion]\ngains = \"fast\"\n",
+       {"run"},
+       {"{file}: motion.gains = \"fast\": one of critical, classic"}},
+      {"WrongSectorCount",
+       "[sensors]\nsector_centres_deg = [90, 0]\n",
+       {"run"},
+       {"{file}: sensors.sector_centres_deg = 2 values: must list 5 angles (S1..S5)"}},
+      {"UnknownControllerInFile",
+       "controller = \"nope\"\n",
+       {"run"},
+       {"{file}: controller = nope: one of immune, random, rules (line 1)"}},
       // Poses.
-      {"PoseOutsideTheArena", "[robots]\ncount = 1\n[[robots.pose]]\nx_m = 0.95\ny_m = 0.5\n", {"run"},
-       {{"robots.pose[0].x_m = 0.95", "inside the arena"}}},
-      {"PoseInsideAWall", "[robots]\ncount = 1\n[[robots.pose]]\nx_m = 0.5\ny_m = 0.01\n", {"run"},
-       {{"robots.pose[0].y_m = 0.01"}}},
+      {"PoseOutsideTheArena",
+       "[robots]\ncount = 1\n[[robots.pose]]\nx_m = 0.95\ny_m = 0.5\n",
+       {"run"},
+       {"{file}: robots.pose[0].x_m = 0.95: the robot must lie inside the arena: x in [0.036, 0.864] (line 4)"}},
+      {"PoseInsideAWall",
+       "[robots]\ncount = 1\n[[robots.pose]]\nx_m = 0.5\ny_m = 0.01\n",
+       {"run"},
+       {"{file}: robots.pose[0].y_m = 0.01: the robot must lie inside the arena: y in [0.036, 0.864] (line 5)"}},
       {"OverlappingPoses",
        "[robots]\ncount = 2\n[[robots.pose]]\nx_m = 0.5\ny_m = 0.5\n[[robots.pose]]\nx_m = 0.55\ny_m = 0.5\n",
-       {"run"}, {{"robots.pose[1] = (0.55, 0.5)", "overlaps robots.pose[0]"}}},
-      {"WrongPoseCount", "[robots]\ncount = 2\n[[robots.pose]]\nx_m = 0.5\ny_m = 0.5\n", {"run"},
-       {{"robots.pose = 1 poses", "robots.count = 2"}}},
-      {"PoseMissingACoordinate", "[robots]\ncount = 1\n[[robots.pose]]\nx_m = 0.5\n", {"run"},
-       {{"robots.pose[0].y_m = missing"}}},
-      // Files.
-      {"MissingScenarioFile", nullptr, {"run", "--scenario", "{dir}/missing.toml"}, {{"{dir}/missing.toml", "no such file"}}},
-      {"ScenarioIsADirectory", nullptr, {"run", "--scenario", "{dir}"}, {{"{dir}", "not a regular file"}}},
-      {"TomlSyntaxError", "[arena]\nwidth_m = 0.9\nheight_m = = 0.9\n", {"run"}, {{"{file}:3:12", "TOML syntax error"}}},
-      {"TomlDuplicateKey", "[arena]\nwidth_m = 0.9\nwidth_m = 0.8\n", {"run"}, {{"{file}:3:", "width_m"}}},
-      {"MissingNetworkFile", nullptr, {"run", "--network", "{dir}/none.toml"}, {{"{dir}/none.toml", "no such file"}}},
-      {"OutIsARegularFile", nullptr, {"run", "--out", "{dir}/afile"}, {{"--out = {dir}/afile", "directory"}}},
-      // The command line.
-      {"NoSubcommand", nullptr, {}, {{"subcommand"}}},
-      {"UnknownOption", nullptr, {"run", "--bogus"}, {{"--bogus"}}},
-      {"UnknownControllerOption", nullptr, {"run", "--controller", "nope"}, {{"--controller = nope", "random"}}},
-      {"NonNumericRobots", nullptr, {"run", "--robots", "two"}, {{"--robots", "two"}}},
-      {"FractionalRobots", nullptr, {"run", "--robots", "1.5"}, {{"--robots", "1.5"}}},
-      {"ZeroRobots", nullptr, {"run", "--robots", "0"}, {{"--robots", "robots.count = 0"}}},
-      {"NegativeRobots", nullptr, {"run", "--robots", "-1"}, {{"--robots", "robots.count = -1"}}},
-      {"TooManyRobots", nullptr, {"run", "--robots", "100"}, {{"--robots", "robots.count = 100"}}},
-      {"NegativeMaxMinutes", nullptr, {"run", "--max-minutes", "-3"}, {{"--max-minutes", "measure.max_minutes = -3"}}},
-      {"NonNumericMaxMinutes", nullptr, {"run", "--max-minutes", "abc"}, {{"--max-minutes", "abc"}}},
-      {"NegativeSeedOption", nullptr, {"run", "--seed", "-1"}, {{"--seed", "-1"}}},
-      {"BenchNegativeSimSeconds", nullptr, {"bench", "--sim-seconds", "-1"}, {{"--sim-seconds = -1"}}},
-      {"BenchZeroRepeats", nullptr, {"bench", "--repeats", "0"}, {{"--repeats = 0"}}},
-      // Several problems at once: every one is reported, each on its own line.
-      {"EveryProblemAtOnce", "[robots]\nradius_m = -0.01\n[pucks]\nradius_m = 0\n[motion]\ndecision_period_s = 0.015\n",
        {"run"},
-       {{"robots.radius_m = -0.01"}, {"pucks.radius_m = 0"}, {"motion.decision_period_s = 0.015"}}},
+       {"{file}: robots.pose[1] = (0.55, 0.5): overlaps robots.pose[0]: centres must be at least 2 R = 0.072 m apart "
+        "(line 6)"}},
+      {"WrongPoseCount",
+       "[robots]\ncount = 2\n[[robots.pose]]\nx_m = 0.5\ny_m = 0.5\n",
+       {"run"},
+       {"{file}: robots.pose = 1 poses: must give one pose per robot (robots.count = 2) (line 3)"}},
+      {"PoseMissingACoordinate",
+       "[robots]\ncount = 1\n[[robots.pose]]\nx_m = 0.5\n",
+       {"run"},
+       {"{file}: robots.pose[0].y_m = missing: each pose needs x_m and y_m (theta_deg is optional)"}},
+      // Files.
+      {"MissingScenarioFile",
+       nullptr,
+       {"run", "--scenario", "{dir}/missing.toml"},
+       {"{dir}/missing.toml: no such file"}},
+      {"ScenarioIsADirectory", nullptr, {"run", "--scenario", "{dir}"}, {"{dir}: not a regular file"}},
+      {"TomlSyntaxError",
+       "[arena]\nwidth_m = 0.9\nheight_m = = 0.9\n",
+       {"run"},
+       {"{file}:3:12: TOML syntax error: Error while parsing value: could not determine value type"}},
+      {"TomlDuplicateKey",
+       "[arena]\nwidth_m = 0.9\nwidth_m = 0.8\n",
+       {"run"},
+       {"{file}:3:11: TOML syntax error: Error while parsing key-value pair: cannot redefine existing floating-point "
+        "'width_m'"}},
+      {"MissingNetworkFile", nullptr, {"run", "--network", "{dir}/none.toml"}, {"{dir}/none.toml: no such file"}},
+      {"OutIsARegularFile",
+       nullptr,
+       {"run", "--out", "{dir}/afile"},
+       {"--out = {dir}/afile: a file is in the way: the output must be a directory"}},
+      // The command line.
+      {"NoSubcommand", nullptr, {}, {"A subcommand is required (see stigmergy --help)"}},
+      {"UnknownOption",
+       nullptr,
+       {"run", "--bogus"},
+       {"The following argument was not expected: --bogus (see stigmergy --help)"}},
+      {"UnknownControllerOption",
+       nullptr,
+       {"run", "--controller", "nope"},
+       {"--controller = nope: one of immune, random, rules"}},
+      {"NonNumericRobots",
+       nullptr,
+       {"run", "--robots", "two"},
+       {"Could not convert: --robots = two (see stigmergy --help)"}},
+      {"FractionalRobots",
+       nullptr,
+       {"run", "--robots", "1.5"},
+       {"Could not convert: --robots = 1.5 (see stigmergy --help)"}},
+      {"ZeroRobots",
+       nullptr,
+       {"run", "--robots", "0"},
+       {"--robots: robots.count = 0: must be an integer in [1, 100000]"}},
+      {"NegativeRobots",
+       nullptr,
+       {"run", "--robots", "-1"},
+       {"--robots: robots.count = -1: must be an integer in [1, 100000]"}},
+      {"TooManyRobots",
+       nullptr,
+       {"run", "--robots", "100"},
+       {"--robots: robots.count = 100: more robots than fit at random (their discs may cover at most 40% of the "
+        "arena)"}},
+      {"NegativeMaxMinutes",
+       nullptr,
+       {"run", "--max-minutes", "-3"},
+       {"--max-minutes: measure.max_minutes = -3: must be an integer in [0, 10000000]"}},
+      {"NonNumericMaxMinutes",
+       nullptr,
+       {"run", "--max-minutes", "abc"},
+       {"Could not convert: --max-minutes = abc (see stigmergy --help)"}},
+      {"NegativeSeedOption",
+       nullptr,
+       {"run", "--seed", "-1"},
+       {"--seed: -1: must be a non-negative integer (see stigmergy --help)"}},
+      {"BenchNegativeSimSeconds",
+       nullptr,
+       {"bench", "--sim-seconds", "-1"},
+       {"--sim-seconds = -1: must be in (0, 1e7]"}},
+      {"BenchZeroRepeats", nullptr, {"bench", "--repeats", "0"}, {"--repeats = 0: must be in [1, 1000]"}},
+      // Several problems at once: every one is reported, each on its own line.
+      {"EveryProblemAtOnce",
+       "[robots]\nradius_m = -0.01\n[pucks]\nradius_m = 0\n[motion]\ndecision_period_s = 0.015\n",
+       {"run"},
+       {"{file}: pucks.radius_m = 0: must be a finite number in (0, 1] (line 4)",
+        "{file}: robots.radius_m = -0.01: must be a finite number in (0, 1] (line 2)",
+        "{file}: motion.decision_period_s = 0.015: must be a positive whole number of physics steps (dt_s = 0.01) "
+        "(line 6)"}},
+      // Output directories.
+      {"OutUnderARegularFile",
+       nullptr,
+       {"run", "--out", "{dir}/afile/sub"},
+       {"--out = {dir}/afile/sub: cannot create the directory: Not a directory"}},
+      {"OutParentReadOnly",
+       nullptr,
+       {"run", "--out", "{dir}/ro/out"},
+       {"--out = {dir}/ro/out: cannot create the directory: Permission denied"},
+       Setup::kReadOnlyDir},
+      {"OutReadOnly",
+       nullptr,
+       {"run", "--out", "{dir}/ro"},
+       {"--out = {dir}/ro: the directory is not writable: Permission denied"},
+       Setup::kReadOnlyDir},
+      {"ReproduceOutIsARegularFile",
+       nullptr,
+       {"reproduce", "--runs", "1", "--no-figures", "--out", "{dir}/afile"},
+       {"--out = {dir}/afile: a file is in the way: the output must be a directory"}},
+      {"ReproduceOutReadOnly",
+       nullptr,
+       {"reproduce", "--runs", "1", "--no-figures", "--out", "{dir}/ro"},
+       {"--out = {dir}/ro: the directory is not writable: Permission denied"},
+       Setup::kReadOnlyDir},
+      // run's other outputs.
+      {"TraceWithoutTheImmuneNetwork",
+       nullptr,
+       {"run", "--trace", "{dir}/trace.csv"},
+       {"--trace = {dir}/trace.csv: needs a controller with an immune network (--controller immune), not random"}},
+      {"TraceDirectoryMissing",
+       nullptr,
+       {"run", "--controller", "immune", "--trace", "{dir}/none/trace.csv"},
+       {"--trace = {dir}/none/trace.csv: its directory does not exist"}},
+      {"NegativeSnapshotMinute", nullptr, {"run", "--snapshots", "-1"}, {"run: --snapshots = -1: minutes from 0"}},
+      {"UnknownSnapshotFormat",
+       nullptr,
+       {"run", "--snapshots", "0", "--snapshot-formats", "gif"},
+       {"run: --snapshot-formats = gif: a comma-separated list of png, svg, pdf"}},
+      {"TrajectoryPeriodNotAStep",
+       nullptr,
+       {"run", "--trajectory-period", "0.015"},
+       {"run: --trajectory-period = 0.015: 0, or a whole number of physics steps (0.01 s) that divides the record "
+        "period (60 s)"}},
+      {"NetworkIsADirectory",
+       nullptr,
+       {"run", "--controller", "immune", "--network", "{dir}"},
+       {"{dir}: not a regular file"}},
+      // reproduce's options.
+      {"ReproduceZeroRuns",
+       nullptr,
+       {"reproduce", "--runs", "0", "--no-figures", "--out", "{dir}/res"},
+       {"--runs = 0: must be in [1, 100000]"}},
+      {"ReproduceZeroJobs",
+       nullptr,
+       {"reproduce", "--runs", "1", "--jobs", "0", "--no-figures", "--out", "{dir}/res"},
+       {"--jobs = 0: must be in [1, 1024]"}},
+      {"ReproduceTooManyJobs",
+       nullptr,
+       {"reproduce", "--runs", "1", "--jobs", "5000", "--no-figures", "--out", "{dir}/res"},
+       {"--jobs = 5000: must be in [1, 1024]"}},
+      {"ReproduceZeroMaxMinutes",
+       nullptr,
+       {"reproduce", "--runs", "1", "--max-minutes", "0", "--no-figures", "--out", "{dir}/res"},
+       {"--max-minutes = 0: must be at least 1 for a comparison of times"}},
+      {"ReproduceUnknownOption",
+       nullptr,
+       {"reproduce", "--bogus"},
+       {"The following argument was not expected: --bogus (see stigmergy --help)"}},
+      {"ReproduceBadScenario",
+       "[robots]\nradius_m = -1\n",
+       {"reproduce", "--runs", "1", "--no-figures", "--out", "{dir}/res"},
+       {"{dir}/bad.toml: robots.radius_m = -1: must be a finite number in (0, 1] (line 2)"}},
+      // Resume state: another sweep's journal, or a damaged one. The journal must stay as it was.
+      {"ResumeAnotherScenario",
+       nullptr,
+       {RESUME},
+       {"--resume = {dir}/res/.journal.jsonl: was made with another scenario, runs, seed or cap (fingerprint "
+        "0123456789abcdef, runs 3, seed 5, max-minutes 20; now {fingerprint}, 3, 5, 20): run without --resume to start "
+        "again"},
+       Setup::kJournal,
+       R"({"stigmergy_reproduce_journal":1,"fingerprint":"0123456789abcdef","runs":3,"seed":5,"max_minutes":20})"
+       "\n"},
+      {"ResumeAnotherSeed",
+       nullptr,
+       {RESUME},
+       {"--resume = {dir}/res/.journal.jsonl: was made with another scenario, runs, seed or cap (fingerprint "
+        "{fingerprint}, runs 3, seed 6, max-minutes 20; now {fingerprint}, 3, 5, 20): run without --resume to start "
+        "again"},
+       Setup::kJournal,
+       R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":6,"max_minutes":20})"
+       "\n"},
+      {"ResumeAnotherJournalVersion",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 1 is not a journal line (another journal version); delete the file or run "
+        "without --resume"},
+       Setup::kJournal,
+       R"({"stigmergy_reproduce_journal":2,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
+       "\n"},
+      {"ResumeCorruptMiddleLine",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.parse_error.101] parse error at line "
+        "1, column 2: syntax error while parsing value - invalid literal; last read: 'no'); delete the file or run "
+        "without --resume"},
+       Setup::kJournal,
+       HEADER "not a journal line\n"
+              R"({"controller":"random"})"
+              "\n"},
+      {"ResumeCorruptWholeLastLine",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.out_of_range.403] key 'robots' not "
+        "found); delete the file or run without --resume"},
+       Setup::kJournal,
+       HEADER R"({"controller":"random"})"
+              "\n"},
+      {"ResumeUnequalRecords",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 2 is not a journal line (the per-minute records are empty or of unequal "
+        "length); delete the file or run without --resume"},
+       Setup::kJournal,
+       HEADER R"({"controller":"random","robots":1,"run":0,"seed":1,"minutes_to_single_cluster":null,"pickups":0,)"
+              R"("drops":0,"wall_contacts":0,"robot_contacts":0,"steps":0,"wall_s":0,"clusters":[49,40],"largest":[1]})"
+              "\n"},
+      {"ResumeJournalIsADirectory",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: is not a regular file; delete it or run without --resume"},
+       Setup::kJournalIsADirectory},
+      // plot.
+      {"PlotMissingDirectory", nullptr, {"plot", "{dir}/none"}, {"DIR = {dir}/none: no such directory"}},
+      {"PlotNotAnOutputDirectory",
+       nullptr,
+       {"plot", "{dir}"},
+       {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json) or of `stigmergy reproduce` "
+        "(curves.csv)"}},
   };
   return rows;
 }
@@ -102,11 +384,10 @@ const std::vector<BadInput>& cases() {
 // gtest prints a parameter with the failure; the name is all a reader needs.
 void PrintTo(const BadInput& row, std::ostream* os) { *os << row.name; }
 
-std::string substitute(std::string s, const std::string& file, const std::string& dir) {
-  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{file}", file}, {"{dir}", dir}}) {
+std::string substitute(std::string s, const std::map<std::string, std::string>& values) {
+  for (const auto& [key, value] : values)
     for (std::size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size()))
       s.replace(at, key.size(), value);
-  }
   return s;
 }
 
@@ -117,16 +398,64 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-class BadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {};
+// Every file and directory under `root` with its bytes ("<dir>" for a directory), but the CLI's captures.
+std::map<std::string, std::string> tree(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
+    const std::string name = fs::relative(e.path(), root).string();
+    if (name == "cli.stdout" || name == "cli.stderr") continue;
+    out[name] = e.is_directory() ? std::string("<dir>") : read_file(e.path());
+  }
+  return out;
+}
 
-TEST_P(BadInputTest, ExitsWithStatus2AndNamesKeyAndValue) {
+std::string paper_fingerprint() {
+  Scenario base = paper_scenario();
+  base.controller = std::string(kReproduceControllers[0]);
+  base.seed = 5;
+  base.measure.max_minutes = 20;
+  return journal_header_for(base, 3).fingerprint;
+}
+
+class BadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {
+ protected:
+  void TearDown() override {
+    std::error_code ec;
+    fs::permissions(scratch_ / "ro", fs::perms::owner_all, fs::perm_options::add, ec);  // so it can be removed
+    CliTest::TearDown();
+  }
+};
+
+TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
   const BadInput& row = GetParam();
-  const std::string file = (scratch_ / "bad.toml").string(), dir = scratch_.string();
-  const std::filesystem::path out = scratch_ / "out", afile = scratch_ / "afile";
-  write_file(afile, "not a directory\n");
+  const std::string file = (scratch_ / "bad.toml").string();
+  const std::map<std::string, std::string> values{
+      {"{file}", file}, {"{dir}", scratch_.string()}, {"{fingerprint}", paper_fingerprint()}};
+  write_file(scratch_ / "afile", "not a directory\n");
+  std::string prefix;
+  switch (row.setup) {
+    case Setup::kNone:
+      break;
+    case Setup::kJournal:
+      fs::create_directories(scratch_ / "res");
+      write_file(scratch_ / "res" / kReproduceJournal, substitute(row.journal, values));
+      write_file(scratch_ / "res" / "runs.csv", "an earlier sweep's results\n");
+      break;
+    case Setup::kJournalIsADirectory:
+      fs::create_directories(scratch_ / "res" / kReproduceJournal);
+      break;
+    case Setup::kReadOnlyDir:
+      fs::create_directories(scratch_ / "ro");
+      write_file(scratch_ / "ro" / "old.csv", "an earlier result\n");
+      fs::permissions(scratch_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                           fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+      // Root writes into a 0555 directory regardless: run the program as nobody, as a user would be.
+      if (::geteuid() == 0) prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+      break;
+  }
 
   std::vector<std::string> args;
-  for (const std::string& a : row.args) args.push_back(substitute(a, file, dir));
+  for (const std::string& a : row.args) args.push_back(substitute(a, values));
   if (row.body) {
     write_file(file, row.body);
     args.insert(args.begin() + (args.empty() ? 0 : 1), {"--scenario", file});
@@ -134,54 +463,47 @@ TEST_P(BadInputTest, ExitsWithStatus2AndNamesKeyAndValue) {
   const bool is_run = !args.empty() && args[0] == "run";
   if (is_run && std::find(args.begin(), args.end(), "--out") == args.end()) {
     args.push_back("--out");
-    args.push_back(out.string());
+    args.push_back((scratch_ / "out").string());
   }
   // Should a case wrongly pass, it must still end quickly.
   if (is_run && std::find(args.begin(), args.end(), "--max-minutes") == args.end()) {
     args.push_back("--max-minutes");
     args.push_back("1");
   }
+  const std::map<std::string, std::string> before = tree(scratch_);
 
-  const testing::CliResult r = run_cli(args, scratch_);
+  const testing::CliResult r = run_cli(args, scratch_, prefix);
   EXPECT_EQ(r.status, 2) << "stderr:\n" << r.err;
   EXPECT_EQ(r.out, "") << "nothing may be printed on stdout for bad input";
-  const std::vector<std::string> err = lines_of(r.err);
-  for (const std::vector<std::string>& wanted : row.lines) {
-    std::vector<std::string> subs;
-    for (const std::string& w : wanted) subs.push_back(substitute(w, file, dir));
-    const bool found = std::any_of(err.begin(), err.end(), [&](const std::string& line) {
-      return std::all_of(subs.begin(), subs.end(), [&](const std::string& s) { return line.find(s) != std::string::npos; });
-    });
-    EXPECT_TRUE(found) << "no stderr line contains all of: " << ::testing::PrintToString(subs) << "\nstderr:\n" << r.err;
-  }
-  for (const std::string& line : err) EXPECT_EQ(line.rfind("stigmergy: error: ", 0), 0u) << line;
-  EXPECT_FALSE(std::filesystem::exists(out)) << "the output directory was created for bad input";
-  EXPECT_EQ(read_file(afile), "not a directory\n");
+  std::vector<std::string> expected;
+  for (const std::string& line : row.lines) expected.push_back("stigmergy: error: " + substitute(line, values));
+  EXPECT_EQ(lines_of(r.err), expected);
+  EXPECT_EQ(tree(scratch_), before) << "bad input changed the files";
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadInputTest, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<BadInput>& p) { return std::string(p.param.name); });
 
-class BadInputOutput : public CliTest {};
-
-TEST_F(BadInputOutput, ExistingOutputDirectoryStaysEmpty) {
-  const std::filesystem::path file = scratch_ / "bad.toml", out = scratch_ / "out";
-  write_file(file, "[robots]\nradius_m = -0.01\n");
-  std::filesystem::create_directories(out);
-  const testing::CliResult r = run_cli({"run", "--scenario", file.string(), "--out", out.string()}, scratch_);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(std::filesystem::is_empty(out));
+TEST(BadInputTable, HasAtLeastFortyDistinctCases) {
+  std::set<std::string> names;
+  for (const BadInput& row : cases()) {
+    EXPECT_TRUE(names.insert(row.name).second) << row.name;
+    EXPECT_FALSE(row.lines.empty()) << row.name;
+  }
+  EXPECT_GE(names.size(), 40u);
 }
+
+class BadInputOutput : public CliTest {};
 
 TEST_F(BadInputOutput, GoodInputDoesWriteTheOutput) {
   // The counterpart of the table: the same command with a valid file succeeds and writes its three files.
-  const std::filesystem::path file = scratch_ / "good.toml", out = scratch_ / "out";
+  const fs::path file = scratch_ / "good.toml", out = scratch_ / "out";
   write_file(file, "[robots]\nradius_m = 0.036\n");
   const testing::CliResult r =
       run_cli({"run", "--scenario", file.string(), "--max-minutes", "1", "--out", out.string()}, scratch_);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  for (const char* f : {"minutes.csv", "pucks.csv", "run.json"}) EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  for (const char* f : {"minutes.csv", "pucks.csv", "run.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
 }
 
 }  // namespace

@@ -28,9 +28,11 @@ void write_file(const std::filesystem::path& path, const std::string& content) {
   std::ofstream(path, std::ios::binary) << content;
 }
 
-CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch,
+                  const std::string& prefix) {
   const std::filesystem::path out = scratch / "cli.stdout", err = scratch / "cli.stderr";
-  std::string command = shell_quote(STIGMERGY_BINARY);
+  std::string command = prefix.empty() ? std::string() : prefix + " ";
+  command += shell_quote(STIGMERGY_BINARY);
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on `" >" + std::string`.
   for (const std::string& a : args) {
     command += ' ';

@@ -15,8 +15,9 @@ struct CliResult {
 };
 
 // Runs the binary with `args` (each quoted for the shell), capturing stdout and stderr through files in
-// `scratch`.
-CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch);
+// `scratch`. `prefix`, when given, is put before the binary as shell words (e.g. "setpriv ...").
+CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& scratch,
+                  const std::string& prefix = "");
 
 std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& content);

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -90,6 +91,9 @@ std::string journal_run_line(const ReproduceRun& r) {
 }
 
 JournalContents read_journal(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    fail(path, "is not a regular file; delete it or run without --resume");
   std::ifstream f(path, std::ios::binary);
   if (!f) fail(path, "cannot be read");
   std::ostringstream buffer;
@@ -101,7 +105,6 @@ JournalContents read_journal(const std::string& path) {
   for (int line = 1; start < text.size(); ++line) {
     const std::size_t end = text.find('\n', start);
     const bool complete = end != std::string::npos;
-    const bool last = !complete || end + 1 == text.size();
     const std::string_view body(text.data() + start, (complete ? end : text.size()) - start);
     try {
       if (!complete) throw std::runtime_error("no end of line");
@@ -112,8 +115,10 @@ JournalContents read_journal(const std::string& path) {
         c.runs.push_back(parse_run(j));
       c.valid_bytes = end + 1;
     } catch (const std::exception& e) {
-      // The last line may be torn by a kill in the middle of its write: it was never counted as done.
-      if (last) {
+      // The last line may be torn by a kill in the middle of its write (a line and its newline go in one
+      // write, so a torn one has no newline): it was never counted as done. A whole line that does not parse
+      // is damage, not a kill.
+      if (!complete) {
         c.torn_tail = true;
         break;
       }

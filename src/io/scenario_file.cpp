@@ -35,6 +35,20 @@ void read_poses(const toml::array& poses, const std::string& file, ProblemList& 
   (void)file;
 }
 
+// Validation works on the Scenario, which has no lines: they are added here from the file, for the keys that
+// the file sets (a problem with a default or an option has no line in it).
+void validate_with_lines(const Scenario& s, const std::map<std::string, int>& lines, ProblemList& problems) {
+  try {
+    validate(s);
+  } catch (const InputError& e) {
+    for (const Problem& p : e.problems()) {
+      if (problems.has_key(p.key)) continue;  // already reported while reading
+      const auto line = lines.find(p.key);
+      problems.add(p.key, p.value, line == lines.end() ? p.allowed : fmt::format("{} (line {})", p.allowed, line->second));
+    }
+  }
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) { return parse_scenario(read_text_file(path), path); }
@@ -136,17 +150,11 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     r.reject_unknown();
   }
   top.reject_unknown();
-  if (!problems.empty()) {
-    // Report what could not be read together with what was read but is invalid, so that one attempt shows
-    // every problem of the file; a key already reported is not reported again.
-    try {
-      validate(s);
-    } catch (const InputError& e) {
-      for (const Problem& p : e.problems())
-        if (!problems.has_key(p.key)) problems.add(p.key, p.value, p.allowed);
-    }
-    problems.throw_if_any();
-  }
+  // Report what could not be read together with what was read but is invalid, so that one attempt shows
+  // every problem of the file; a key already reported is not reported again.
+  const std::map<std::string, int> lines = key_lines(root);
+  validate_with_lines(s, lines, problems);
+  problems.throw_if_any();
 
   if (!network_file.empty()) {
     std::filesystem::path p(network_file);

@@ -122,4 +122,23 @@ void TomlReader::reject_unknown() {
   }
 }
 
+namespace {
+
+void add_key_lines(const toml::node& node, const std::string& key, std::map<std::string, int>& out) {
+  if (!key.empty() && node.source().begin.line > 0) out.emplace(key, static_cast<int>(node.source().begin.line));
+  if (const toml::table* t = node.as_table()) {
+    for (const auto& [k, child] : *t) add_key_lines(child, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
+  } else if (const toml::array* a = node.as_array()) {
+    for (std::size_t i = 0; i < a->size(); ++i) add_key_lines((*a)[i], fmt::format("{}[{}]", key, i), out);
+  }
+}
+
+}  // namespace
+
+std::map<std::string, int> key_lines(const toml::table& root) {
+  std::map<std::string, int> out;
+  add_key_lines(root, "", out);
+  return out;
+}
+
 }  // namespace stigmergy

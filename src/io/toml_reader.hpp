@@ -2,6 +2,7 @@
 // key that is not known, so that a typo never passes silently.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 
@@ -36,6 +37,10 @@ class TomlReader {
   ProblemList& problems_;
   std::set<std::string> known_;
 };
+
+// The line of every key of a parsed file, by its dotted name as messages spell it ("robots.pose[1].x_m",
+// "robots.pose[1]"), so that problems found after reading (by validation) can name their line too.
+std::map<std::string, int> key_lines(const toml::table& root);
 
 // "file:line" for a node, for messages.
 std::string where(const std::string& file, const toml::node& node);

@@ -166,6 +166,7 @@ World recorded_world(const Scenario& s, const std::string& dir, int minute) {
 
 std::vector<std::string> plot_output_dir(const std::string& dir, const PlotOptions& options) {
   std::vector<std::string> notes;
+  if (std::error_code ec; !fs::is_directory(dir, ec)) throw InputError(Problem{"DIR", "", dir, "no such directory"});
   const OutputKind kind = output_kind(dir);
   if (kind == OutputKind::kUnknown)
     throw InputError(Problem{"DIR", "", dir,
