@@ -1,11 +1,13 @@
 // Bad input through the real binary, one row per case (after Box2D's test_invalid_input.c): exit status 2,
 // exactly the expected stderr lines (each naming the file or option, the line, the key, the value and what is
 // allowed), nothing on stdout, and every file that existed before left as it was (nothing new written).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -504,6 +506,87 @@ TEST_F(BadInputOutput, GoodInputDoesWriteTheOutput) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   for (const char* f : {"minutes.csv", "pucks.csv", "run.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+// A full disk. Where the test may mount (root), the output directory is a tmpfs of a few KiB, and the disk
+// really is full (ENOSPC). Elsewhere a file-size limit stands in (ulimit -f, with SIGXFSZ ignored, so that a
+// write fails with EFBIG): the same code path, the same guarantees. STIGMERGY_TEST_NO_MOUNT=1 forces the latter.
+class FullDisk : public CliTest {
+ protected:
+  // Makes `dir` a disk of `kib` KiB, or limits each file to `file_kib` KiB where it cannot; returns the shell
+  // prefix to run the program with.
+  std::string fill(const fs::path& dir, int kib, int file_kib) {
+    fs::create_directories(dir);
+    if (::geteuid() == 0 && !std::getenv("STIGMERGY_TEST_NO_MOUNT") &&
+        std::system(fmt::format("mount -t tmpfs -o size={}k tmpfs '{}' 2>/dev/null", kib, dir.string()).c_str()) == 0) {
+      mounted_ = dir;
+      return "";
+    }
+    return fmt::format("ulimit -f {}; trap '' XFSZ;", file_kib * 2);  // dash counts 512-byte blocks
+  }
+  void make_room() {
+    if (!mounted_.empty())
+      ASSERT_EQ(std::system(fmt::format("mount -o remount,size=64m '{}'", mounted_.string()).c_str()), 0);
+  }
+  void TearDown() override {
+    if (!mounted_.empty()) (void)std::system(fmt::format("umount '{}'", mounted_.string()).c_str());
+    CliTest::TearDown();
+  }
+  bool real() const { return !mounted_.empty(); }
+  fs::path mounted_;
+};
+
+// One error line, the last (reproduce's notes and progress lines may come before it), naming the system's
+// reason.
+bool names_a_full_disk(const std::string& err) {
+  const std::vector<std::string> lines = lines_of(err);
+  if (lines.empty() || lines.back().rfind("stigmergy: error: ", 0) != 0) return false;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i)
+    if (lines[i].rfind("reproduce: ", 0) != 0 && lines[i].rfind("stigmergy: note: ", 0) != 0) return false;
+  return lines.back().find("No space left on device") != std::string::npos ||
+         lines.back().find("File too large") != std::string::npos;
+}
+
+TEST_F(FullDisk, RunLeavesTheOutputDirectoryAsItWas) {
+  const fs::path out = scratch_ / "out";
+  const std::string prefix = fill(out, 40, 40);  // pucks.csv alone is 43 KB after 20 minutes
+  write_file(out / "minutes.csv", "an earlier run's minutes\n");
+  write_file(out / "snapshot-00.png", "an earlier run's picture\n");
+  const std::map<std::string, std::string> before = tree(out);
+  const testing::CliResult r = run_cli({"run", "--max-minutes", "20", "--out", out.string()}, scratch_, prefix);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(names_a_full_disk(r.err)) << (real() ? "tmpfs: " : "ulimit: ") << r.err;
+  EXPECT_EQ(tree(out), before) << "a failed run changed its output directory";
+}
+
+TEST_F(FullDisk, ReproduceKeepsItsJournalAndResumesOnceThereIsRoom) {
+  const fs::path out = scratch_ / "out";
+  const std::string prefix = fill(out, 24, 10);  // the journal (5 KB) fits; summary.json (15 KB) and the rest do not
+  const std::vector<std::string> args{"reproduce", "--runs",      "2", "--max-minutes", "30",
+                                      "--seed",    "11",          "--no-figures", "--jobs", "2",
+                                      "--resume",  "--out", out.string()};
+  const testing::CliResult r = run_cli(args, scratch_, prefix);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(names_a_full_disk(r.err)) << (real() ? "tmpfs: " : "ulimit: ") << r.err;
+  // Nothing but the journal, whole lines only, and every run in it.
+  std::set<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(out)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, std::set<std::string>{kReproduceJournal});
+  const std::string journal = read_file(out / kReproduceJournal);
+  EXPECT_TRUE(journal.ends_with('\n'));
+  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 1 + 6 * 2);
+
+  make_room();
+  const testing::CliResult again = run_cli(args, scratch_);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find("(12 resumed, 0 computed)"), std::string::npos) << again.out;
+  const testing::CliResult fresh =
+      run_cli({"reproduce", "--runs", "2", "--max-minutes", "30", "--seed", "11", "--no-figures", "--out",
+               (scratch_ / "fresh").string()},
+              scratch_);
+  ASSERT_EQ(fresh.status, 0) << fresh.err;
+  for (const char* name : {"runs.csv", "curves.csv", "summary.csv", "comparisons.csv", "summary.json", "claims.md"})
+    EXPECT_EQ(read_file(out / name), read_file(scratch_ / "fresh" / name)) << name;
 }
 
 }  // namespace
