@@ -63,10 +63,11 @@ using testing::run_cli;
 
 class Determinism : public CliTest {
  protected:
-  // Runs `stigmergy run` with `args` into scratch/<name>, expecting success.
+  // Runs `stigmergy run --check-invariants` with `args` into scratch/<name>, expecting success: the pinned
+  // runs are checked after every step in every build type.
   std::filesystem::path run_into(const std::string& name, std::vector<std::string> args) {
     const std::filesystem::path dir = scratch_ / name;
-    args.insert(args.begin(), "run");
+    args.insert(args.begin(), {"run", "--check-invariants"});
     args.push_back("--out");
     args.push_back(dir.string());
     const testing::CliResult r = run_cli(args, scratch_);

@@ -66,9 +66,10 @@ std::uint64_t fnv1a_files(const fs::path& dir) {
 TEST_F(ReproduceCli, PinnedHashIsTheSameForOneTwoAndEightWorkers) {
   for (const char* jobs : {"1", "2", "8"}) {
     const std::string out = std::string("jobs") + jobs;
-    const Result r = stigmergy::testing::run_cli({"reproduce", "--runs", "2", "--max-minutes", "30", "--seed", "11",
-                                                  "--no-figures", "--jobs", jobs, "--out", (scratch_ / out).string()},
-                                                 scratch_);
+    const Result r =
+        stigmergy::testing::run_cli({"reproduce", "--runs", "2", "--max-minutes", "30", "--seed", "11", "--no-figures",
+                                     "--check-invariants", "--jobs", jobs, "--out", (scratch_ / out).string()},
+                                    scratch_);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(fnv1a_files(scratch_ / out), kPinnedReproduceHash)
         << "--jobs " << jobs << ": 0x" << std::hex << fnv1a_files(scratch_ / out);

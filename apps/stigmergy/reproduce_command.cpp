@@ -107,6 +107,7 @@ struct ReproduceArgs {
   std::string out_dir = "results";
   bool resume = false;
   bool figures = true;
+  bool check_invariants = kInvariantsByDefault;
 };
 
 int reproduce_command(const ReproduceArgs& args) {
@@ -120,6 +121,7 @@ int reproduce_command(const ReproduceArgs& args) {
   o.jobs = args.jobs;
   o.out_dir = args.out_dir;
   o.resume = args.resume;
+  o.check_invariants = args.check_invariants;
   o.stop = &g_stop;
   ProgressPrinter printer;
   o.on_progress = [&](const ReproduceProgress& p) { printer(p); };
@@ -180,6 +182,9 @@ Action add_reproduce_command(CLI::App& app) {
   cmd->add_option("--seed", args->scenario.seed, "Base seed; each run's seed is derived from it")->type_name("S");
   cmd->add_option("--out", args->out_dir, "Output directory (default results/)")->type_name("DIR");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
+  cmd->add_flag("--check-invariants,!--no-check-invariants", args->check_invariants,
+                "Check the world after every step of every run (pucks conserved, robots inside and apart, values "
+                "finite); a violation stops the sweep with the step, robot and values (default: on in Debug builds)");
   cmd->add_flag("!--no-figures", args->figures,
                 "Skip the figures and report.html (which need gnuplot); redraw them later with stigmergy plot DIR");
   return [args] { return reproduce_command(*args); };

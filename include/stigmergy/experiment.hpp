@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "stigmergy/clusters.hpp"
+#include "stigmergy/invariants.hpp"
 #include "stigmergy/world.hpp"
 
 namespace stigmergy {
@@ -20,8 +21,9 @@ struct MinuteRecord {
 
 struct RunOptions {
   std::uint64_t run = 0;  // the run number: with scenario.seed it derives every generator
-  // Check the world's invariants after every step; a violation throws InvariantViolation.
-  bool check_invariants = false;
+  // Check the world's invariants after every step; a violation throws InvariantViolation. On by default in
+  // Debug builds (the sanitizer suite runs every test with it), off in Release for speed.
+  bool check_invariants = kInvariantsByDefault;
   // Called at minute 0 and at every record, after the count (pucks.csv, snapshots, replays).
   std::function<void(const World&, const MinuteRecord&)> on_record;
   // Called once on the fresh world, before the first step: attach observers to its controllers (--trace).

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "stigmergy/invariants.hpp"
 #include "stigmergy/scenario.hpp"
 
 namespace stigmergy {
@@ -52,6 +53,7 @@ struct ReproduceOptions {
   int jobs = 1;
   std::string out_dir = "results";
   bool resume = false;
+  bool check_invariants = kInvariantsByDefault;  // after every step of every run (RunOptions)
   // Set (e.g. by a signal handler) to stop: workers take no new run and abandon the current one at its next
   // minute record; journalled runs are kept.
   const std::atomic<bool>* stop = nullptr;

@@ -202,6 +202,7 @@ ReproduceOutcome reproduce(const ReproduceOptions& o) {
         s.seed = reproduce_seed(o.base.seed, setting.controller, setting.robots, w.run);
         RunOptions ro;
         ro.run = 0;  // the whole stream is in the seed: `stigmergy run --seed` repeats it
+        ro.check_invariants = o.check_invariants;
         ro.on_record = [&](const World&, const MinuteRecord&) {
           if (stopping()) throw Abandoned{};
         };
