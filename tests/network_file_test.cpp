@@ -41,7 +41,7 @@ TEST(NetworkFile, ThePaperScenarioNamesIt) {
 struct BadNetwork {
   const char* name;
   std::string from, to;  // replace `from` by `to` in the shipped file (from empty: the whole file is `to`)
-  std::string expect;    // a substring of the stderr line
+  std::string expect;    // the stderr line, exactly, after "stigmergy: error: "; {file} is the network file
 };
 
 std::string shipped_with(const BadNetwork& b) {
@@ -55,7 +55,7 @@ std::string shipped_with(const BadNetwork& b) {
 
 class BadNetworkTest : public CliTest, public ::testing::WithParamInterface<BadNetwork> {};
 
-TEST_P(BadNetworkTest, ExitsWithStatus2AndNamesTheKey) {
+TEST_P(BadNetworkTest, ExitsWithStatus2AndExactlyThisLine) {
   const BadNetwork& b = GetParam();
   const auto file = scratch_ / "net.toml";
   write_file(file, shipped_with(b));
@@ -64,8 +64,9 @@ TEST_P(BadNetworkTest, ExitsWithStatus2AndNamesTheKey) {
                          scratch_);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_NE(r.err.find(b.expect), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+  std::string expect = "stigmergy: error: " + b.expect + "\n";
+  if (const auto at = expect.find("{file}"); at != std::string::npos) expect.replace(at, 6, file.string());
+  EXPECT_EQ(r.err, expect);
   EXPECT_FALSE(std::filesystem::exists(scratch_ / "out" / "run.json"));
 }
 
@@ -74,19 +75,29 @@ void PrintTo(const BadNetwork& b, std::ostream* os) { *os << b.name; }
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadNetworkTest,
     ::testing::Values(
-        BadNetwork{"BadPattern", "paratope = \"01100\"", "paratope = \"01x00\"", "antibody[2].paratope = \"01x00\""},
-        BadNetwork{"ShortPattern", "idiotope = \"##1##\"", "idiotope = \"##1#\"", "antibody[9].idiotope = \"##1#\""},
-        BadNetwork{"UnknownAction", "action = \"RM\"", "action = \"Jump\"", "antibody[3].action = \"Jump\""},
+        BadNetwork{"BadPattern", "paratope = \"01100\"", "paratope = \"01x00\"",
+                   "{file}: antibody[2].paratope = \"01x00\": must be 5 characters of '0', '1' or '#' (sectors S1..S5) "
+                   "(line 32)"},
+        BadNetwork{"ShortPattern", "idiotope = \"##1##\"", "idiotope = \"##1#\"",
+                   "{file}: antibody[9].idiotope = \"##1#\": must be 5 characters of '0', '1' or '#' (sectors S1..S5) "
+                   "(line 87)"},
+        BadNetwork{"UnknownAction", "action = \"RM\"", "action = \"Jump\"",
+                   "{file}: antibody[3].action = \"Jump\": one of Front, LS, LM, RS, RM, TurnBack (line 40)"},
         BadNetwork{"UnknownType", "paratope_type = \"goal\"", "paratope_type = \"food\"",
-                   "antibody[7].paratope_type = \"food\""},
-        BadNetwork{"MissingAntibodyList", "", "name = \"empty\"\nalpha = 2.0\n", "antibody = missing"},
-        BadNetwork{"NaNConstant", "alpha = 2.0", "alpha = nan", "alpha = nan"},
-        BadNetwork{"InfiniteDeath", "natural_death = 4.0", "natural_death = inf", "antibody[2].natural_death = inf"},
-        BadNetwork{"UnknownKey", "beta = 1.0", "beta = 1.0\ngamma = 3.0", "gamma = 3"},
+                   "{file}: antibody[7].paratope_type = \"food\": one of obstacle, goal (line 67)"},
+        BadNetwork{"MissingAntibodyList", "", "name = \"empty\"\nalpha = 2.0\n",
+                   "{file}: antibody = missing: a network file lists its antibodies as [[antibody]] tables"},
+        BadNetwork{"NaNConstant", "alpha = 2.0", "alpha = nan",
+                   "{file}: alpha = nan: must be a finite number in (0, 1000000] (line 12)"},
+        BadNetwork{"InfiniteDeath", "natural_death = 4.0", "natural_death = inf",
+                   "{file}: antibody[2].natural_death = inf: must be a finite number in [-1000000, 1000000] (line 35)"},
+        BadNetwork{"UnknownKey", "beta = 1.0", "beta = 1.0\ngamma = 3.0", "{file}: gamma = 3: unknown key (line 14)"},
         BadNetwork{"UnknownAntibodyKey", "action = \"Front\"", "action = \"Front\"\ncolour = \"red\"",
-                   "antibody[1].colour"},
-        BadNetwork{"LevelsReversed", "level_max = 1.5", "level_max = -2.0", "level_max = -2"},
-        BadNetwork{"ZeroSubIterations", "sub_iterations = 20", "sub_iterations = 0", "sub_iterations = 0"}),
+                   "{file}: antibody[1].colour = \"red\": unknown key (line 26)"},
+        BadNetwork{"LevelsReversed", "level_max = 1.5", "level_max = -2.0",
+                   "{file}: level_max = -2: must exceed level_min = -1 (line 17)"},
+        BadNetwork{"ZeroSubIterations", "sub_iterations = 20", "sub_iterations = 0",
+                   "{file}: sub_iterations = 0: must be an integer in [1, 100000] (line 15)"}),
     [](const ::testing::TestParamInfo<BadNetwork>& row) { return std::string(row.param.name); });
 
 }  // namespace

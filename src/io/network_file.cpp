@@ -78,8 +78,13 @@ Network parse_network(const std::string& text, const std::string& path) {
       problems.add(key + ".idiotope_type", fmt::format("\"{}\"", idiotope_type), "one of obstacle, goal, none");
     n.antibodies.push_back(a);
   }
-  problems.throw_if_any();
-  validate(n);
+  // Validation works on the Network, which has no lines: they are added from the file.
+  try {
+    problems.throw_if_any();
+    validate(n);
+  } catch (const InputError& e) {
+    rethrow_with_lines(e, key_lines(root, 1), path);  // antibodies are counted from 1, as in the paper
+  }
   return n;
 }
 

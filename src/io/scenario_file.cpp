@@ -35,17 +35,14 @@ void read_poses(const toml::array& poses, const std::string& file, ProblemList& 
   (void)file;
 }
 
-// Validation works on the Scenario, which has no lines: they are added here from the file, for the keys that
-// the file sets (a problem with a default or an option has no line in it).
-void validate_with_lines(const Scenario& s, const std::map<std::string, int>& lines, ProblemList& problems) {
+// Reports what could not be read together with what was read but is invalid, so that one attempt shows every
+// problem of the file; a key already reported is not reported again.
+void validate_into(const Scenario& s, ProblemList& problems) {
   try {
     validate(s);
   } catch (const InputError& e) {
-    for (const Problem& p : e.problems()) {
-      if (problems.has_key(p.key)) continue;  // already reported while reading
-      const auto line = lines.find(p.key);
-      problems.add(p.key, p.value, line == lines.end() ? p.allowed : fmt::format("{} (line {})", p.allowed, line->second));
-    }
+    for (const Problem& p : e.problems())
+      if (!problems.has_key(p.key)) problems.add(p.key, p.value, p.allowed);
   }
 }
 
@@ -150,18 +147,21 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     r.reject_unknown();
   }
   top.reject_unknown();
-  // Report what could not be read together with what was read but is invalid, so that one attempt shows
-  // every problem of the file; a key already reported is not reported again.
+  // Validation works on the Scenario, which has no lines: they are added from the file, for the keys it sets
+  // (a problem with a default or an option has no line in it).
   const std::map<std::string, int> lines = key_lines(root);
-  validate_with_lines(s, lines, problems);
-  problems.throw_if_any();
-
-  if (!network_file.empty()) {
-    std::filesystem::path p(network_file);
-    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
-    s.network = load_network(p.string());
+  try {
+    validate_into(s, problems);
+    problems.throw_if_any();
+    if (!network_file.empty()) {
+      std::filesystem::path p(network_file);
+      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+      s.network = load_network(p.string());
+    }
+    validate(s);
+  } catch (const InputError& e) {
+    rethrow_with_lines(e, lines, path);
   }
-  validate(s);
   return s;
 }
 

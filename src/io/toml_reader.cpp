@@ -124,21 +124,33 @@ void TomlReader::reject_unknown() {
 
 namespace {
 
-void add_key_lines(const toml::node& node, const std::string& key, std::map<std::string, int>& out) {
+void add_key_lines(const toml::node& node, const std::string& key, int base, std::map<std::string, int>& out) {
   if (!key.empty() && node.source().begin.line > 0) out.emplace(key, static_cast<int>(node.source().begin.line));
   if (const toml::table* t = node.as_table()) {
-    for (const auto& [k, child] : *t) add_key_lines(child, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
+    for (const auto& [k, child] : *t)
+      add_key_lines(child, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), base, out);
   } else if (const toml::array* a = node.as_array()) {
-    for (std::size_t i = 0; i < a->size(); ++i) add_key_lines((*a)[i], fmt::format("{}[{}]", key, i), out);
+    for (std::size_t i = 0; i < a->size(); ++i)
+      add_key_lines((*a)[i], fmt::format("{}[{}]", key, static_cast<int>(i) + base), base, out);
   }
 }
 
 }  // namespace
 
-std::map<std::string, int> key_lines(const toml::table& root) {
+std::map<std::string, int> key_lines(const toml::table& root, int array_base) {
   std::map<std::string, int> out;
-  add_key_lines(root, "", out);
+  add_key_lines(root, "", array_base, out);
   return out;
+}
+
+void rethrow_with_lines(const InputError& e, const std::map<std::string, int>& lines, const std::string& file) {
+  std::vector<Problem> problems = e.problems();
+  for (Problem& p : problems) {
+    const auto line = lines.find(p.key);
+    if (p.where == file && line != lines.end() && p.allowed.find("(line ") == std::string::npos)
+      p.allowed += fmt::format(" (line {})", line->second);
+  }
+  throw InputError(problems);
 }
 
 }  // namespace stigmergy

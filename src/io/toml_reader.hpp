@@ -39,8 +39,14 @@ class TomlReader {
 };
 
 // The line of every key of a parsed file, by its dotted name as messages spell it ("robots.pose[1].x_m",
-// "robots.pose[1]"), so that problems found after reading (by validation) can name their line too.
-std::map<std::string, int> key_lines(const toml::table& root);
+// "robots.pose[1]"; arrays counted from `array_base`), so that problems found after reading (by validation)
+// can name their line too.
+std::map<std::string, int> key_lines(const toml::table& root, int array_base = 0);
+
+// Rethrows `e` with " (line N)" added to each problem of `file` that names no line yet and whose key the
+// file sets.
+[[noreturn]] void rethrow_with_lines(const InputError& e, const std::map<std::string, int>& lines,
+                                     const std::string& file);
 
 // "file:line" for a node, for messages.
 std::string where(const std::string& file, const toml::node& node);
