@@ -525,8 +525,9 @@ class FullDisk : public CliTest {
     return fmt::format("ulimit -f {}; trap '' XFSZ;", file_kib * 2);  // dash counts 512-byte blocks
   }
   void make_room() {
-    if (!mounted_.empty())
+    if (!mounted_.empty()) {
       ASSERT_EQ(std::system(fmt::format("mount -o remount,size=64m '{}'", mounted_.string()).c_str()), 0);
+    }
   }
   void TearDown() override {
     if (!mounted_.empty()) (void)std::system(fmt::format("umount '{}'", mounted_.string()).c_str());
