@@ -41,6 +41,20 @@ if(STIGMERGY_FUZZ)
   target_compile_options(stigmergy_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
+# Release builds link with link-time optimisation: step()'s stages live in one file each (tracking, gripper,
+# cell grid), and LTO inlines them across files into the physics loop (issue 2: speed). The flags that fix the
+# arithmetic go to the link too, since with LTO the code is generated there.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIGMERGY_SANITIZE AND NOT STIGMERGY_FUZZ)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT STIGMERGY_LTO_SUPPORTED OUTPUT STIGMERGY_LTO_MESSAGE LANGUAGES CXX)
+  if(STIGMERGY_LTO_SUPPORTED)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    target_link_options(stigmergy_flags INTERFACE -ffp-contract=off)
+  else()
+    message(STATUS "No link-time optimisation: ${STIGMERGY_LTO_MESSAGE}")
+  endif()
+endif()
+
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES})
 target_include_directories(stigmergy_core PUBLIC include PRIVATE src)
