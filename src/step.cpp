@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "motion/tracking.hpp"
+#include "sense/gripper_clearance.hpp"
 #include "stigmergy/sensors.hpp"
 
 namespace stigmergy {
@@ -159,13 +160,13 @@ void operate_grippers(const Scenario& s, World& w) {
     Robot& r = w.robots[i];
     if (r.backup_steps_left > 0) continue;
     if (r.held_puck < 0) {
-      const int p = puck_in_scoop(s, w, i);
+      const int p = scoop_through_clearance(s, w, i);
       if (p < 0) continue;
       w.puck_grid.remove(p);
       w.puck_holder[p] = i;
       r.held_puck = p;
       ++w.counters.pickups;
-    } else if (r.command.drop_allowed && microswitch(s, w, i)) {
+    } else if (r.command.drop_allowed && microswitch_through_clearance(s, w, i)) {
       const int p = r.held_puck;
       puck_at_gripper(s, w, r, w.puck_x[p], w.puck_y[p]);
       w.puck_holder[p] = kFloor;

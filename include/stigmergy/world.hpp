@@ -24,6 +24,9 @@ struct CellGrid {
   std::vector<int> head;  // per cell: first item or -1
   std::vector<int> next;  // per item: next item in its cell or -1
   std::vector<int> cell_of;  // per item: its cell or -1 when absent
+  // Counts insert(), clear() and reset() calls, never goes back: a cached "no item near here" holds only
+  // while it is unchanged.
+  std::uint64_t insertions = 0;
 
   void reset(double width_m, double height_m, double cell_m, int items);
   int column(double x_m) const { return clamp_index(static_cast<int>(x_m * inv_cell), cols); }
@@ -67,6 +70,17 @@ struct Derived {
   double cluster_distance2 = 0.0;              // squared
   double scoop_tolerance_m = 0.0075;
   double microswitch_reach_m = 0.0375;         // 2 r + tolerance
+  double puck_cell_m = 0.06;                   // the widest puck query: cluster distance, microswitch, scoop
+};
+
+// How far the nearest floor puck was from a robot's scoop centre, when last measured (sense/gripper_clearance):
+// while the scoop centre stays within the slack of where it was measured, and no puck has been laid on the
+// floor since, Rules 1 and 2 cannot fire and their puck queries are skipped (issue 2: speed).
+struct GripperClearance {
+  double x_m = 0.0, y_m = 0.0;           // the scoop centre at the measurement
+  double scoop_slack2 = -1.0;            // squared distance the centre may move with no puck in the scoop
+  double microswitch_slack2 = -1.0;      // same for the microswitch; negative: check at every step
+  std::uint64_t puck_insertions = 0;     // puck_grid.insertions at the measurement
 };
 
 // One robot's state. The hot pose fields come first; the per-robot controller and generator follow.
@@ -77,6 +91,7 @@ struct Robot {
   int held_puck = -1;
   int backup_steps_left = 0;  // Rule 2: physics steps of the back-up still to go
   bool backup_ended = false;
+  GripperClearance clearance;
   Command command;
   Readings readings;
   std::unique_ptr<Controller> controller;

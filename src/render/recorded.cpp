@@ -151,9 +151,7 @@ World recorded_world(const Scenario& s, const std::string& dir, int minute) {
                                fmt::format("a robot of robots.csv at minute {} or -1", minute)});
   // The grids as make_world sizes them: the cluster count and the IR sectors read them.
   const int n = static_cast<int>(w.puck_x.size());
-  const double touch = 2.0 * s.pucks.radius_m + s.gripper.microswitch_tolerance_m;
-  w.puck_grid.reset(s.arena.width_m, s.arena.height_m,
-                    std::max({s.measure.cluster_distance_m, touch, s.gripper.scoop_tolerance_m}), n);
+  w.puck_grid.reset(s.arena.width_m, s.arena.height_m, w.derived.puck_cell_m, n);
   for (int p = 0; p < n; ++p)
     if (w.puck_holder[p] == kFloor) w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
   const int m = static_cast<int>(w.robots.size());

@@ -1,25 +1,28 @@
 // The U-shaped gripper and its microswitch (paper section 2; SPEC 2).
+#include "sense/gripper_clearance.hpp"
 #include "stigmergy/sensors.hpp"
 
 namespace stigmergy {
 
-int puck_in_scoop(const Scenario&, const World& w, int robot) {
-  const Robot& r = w.robots[robot];
-  double gx = 0.0, gy = 0.0;
-  gripper_point(w.derived, r, gx, gy);
-  int best = -1;
-  double best_d2 = w.derived.scoop_tolerance2;
-  w.puck_grid.for_each_near(gx, gy, w.derived.scoop_tolerance_m, [&](int p) {
-    const double dx = w.puck_x[p] - gx, dy = w.puck_y[p] - gy;
+NearestPuck nearest_floor_puck(const World& w, double x_m, double y_m, double reach_m) {
+  NearestPuck best{-1, reach_m * reach_m};
+  w.puck_grid.for_each_near(x_m, y_m, reach_m, [&](int p) {
+    const double dx = w.puck_x[p] - x_m, dy = w.puck_y[p] - y_m;
     const double d2 = dx * dx + dy * dy;
     // Nearest first; equal distances (a stack) go to the lowest index, whatever the cell's order.
-    if (d2 < best_d2 || (d2 == best_d2 && (best < 0 || p < best))) {
-      best = p;
-      best_d2 = d2;
+    if (d2 < best.d2 || (d2 == best.d2 && (best.puck < 0 || p < best.puck))) {
+      best.puck = p;
+      best.d2 = d2;
     }
     return true;
   });
   return best;
+}
+
+int puck_in_scoop(const Scenario&, const World& w, int robot) {
+  double gx = 0.0, gy = 0.0;
+  gripper_point(w.derived, w.robots[robot], gx, gy);
+  return nearest_floor_puck(w, gx, gy, w.derived.scoop_tolerance_m).puck;
 }
 
 bool microswitch(const Scenario&, const World& w, int robot) {

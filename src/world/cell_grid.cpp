@@ -13,6 +13,7 @@ void CellGrid::reset(double width_m, double height_m, double cell, int items) {
   head.assign(static_cast<std::size_t>(cols) * rows, -1);
   next.assign(items, -1);
   cell_of.assign(items, -1);
+  ++insertions;
 }
 
 void CellGrid::insert(int item, double x_m, double y_m) {
@@ -20,6 +21,7 @@ void CellGrid::insert(int item, double x_m, double y_m) {
   next[item] = head[c];
   head[c] = item;
   cell_of[item] = c;
+  ++insertions;
 }
 
 void CellGrid::remove(int item) {
@@ -39,6 +41,7 @@ void CellGrid::update(int item, double x_m, double y_m) {
 }
 
 void CellGrid::clear() {
+  ++insertions;  // a cleared grid is refilled by insert(); count the clearing too, to be safe
   std::fill(head.begin(), head.end(), -1);
   std::fill(next.begin(), next.end(), -1);
   std::fill(cell_of.begin(), cell_of.end(), -1);

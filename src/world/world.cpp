@@ -41,6 +41,7 @@ Derived derive(const Scenario& s) {
   d.microswitch_reach_m = touch;
   d.scoop_tolerance_m = s.gripper.scoop_tolerance_m;
   d.cluster_distance2 = s.measure.cluster_distance_m * s.measure.cluster_distance_m;
+  d.puck_cell_m = std::max({s.measure.cluster_distance_m, touch, s.gripper.scoop_tolerance_m});
   return d;
 }
 
@@ -56,9 +57,7 @@ World make_world(const Scenario& s, std::uint64_t run) {
   lay_out_pucks(s, puck_rng, w.puck_x, w.puck_y);
   // Cells about the widest puck query (the cluster distance): a scoop or microswitch query then reads one
   // cell in most steps and at most four.
-  const double touch = 2.0 * s.pucks.radius_m + s.gripper.microswitch_tolerance_m;
-  const double puck_cell = std::max({s.measure.cluster_distance_m, touch, s.gripper.scoop_tolerance_m});
-  w.puck_grid.reset(s.arena.width_m, s.arena.height_m, puck_cell, n);
+  w.puck_grid.reset(s.arena.width_m, s.arena.height_m, w.derived.puck_cell_m, n);
   for (int p = 0; p < n; ++p) w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
 
   const int m = s.robots.count;

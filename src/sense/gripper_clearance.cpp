@@ -1,0 +1,59 @@
+#include "sense/gripper_clearance.hpp"
+
+#include <cmath>
+
+#include "stigmergy/sensors.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+// Rounding margin on the clearance: distances here carry errors near 1e-16 m.
+constexpr double kRounding_m = 1e-9;
+
+// Measures the nearest floor puck within one puck cell of the scoop centre g, and how far g may now move
+// before a puck could fit the scoop or touch the held one (triangle inequality): none lies nearer than the
+// clearance to g, so none lies nearer than clearance - |g' - g| to a later centre g'.
+NearestPuck measure(World& w, Robot& r, double gx, double gy) {
+  const Derived& d = w.derived;
+  const NearestPuck n = nearest_floor_puck(w, gx, gy, d.puck_cell_m);
+  const double clearance = std::sqrt(n.d2) - kRounding_m;
+  const double scoop = clearance - d.scoop_tolerance_m, touch = clearance - d.microswitch_reach_m;
+  GripperClearance& c = r.clearance;
+  c.x_m = gx;
+  c.y_m = gy;
+  c.scoop_slack2 = scoop > 0.0 ? scoop * scoop : -1.0;
+  c.microswitch_slack2 = touch > 0.0 ? touch * touch : -1.0;
+  c.puck_insertions = w.puck_grid.insertions;
+  return n;
+}
+
+// Has g stayed within `slack2` (squared) of the measured centre, with no puck laid down since?
+bool still_clear(const World& w, const GripperClearance& c, double slack2, double gx, double gy) {
+  const double dx = gx - c.x_m, dy = gy - c.y_m;
+  return dx * dx + dy * dy < slack2 && c.puck_insertions == w.puck_grid.insertions;
+}
+
+}  // namespace
+
+int scoop_through_clearance(const Scenario&, World& w, int robot) {
+  Robot& r = w.robots[robot];
+  double gx = 0.0, gy = 0.0;
+  gripper_point(w.derived, r, gx, gy);
+  if (still_clear(w, r.clearance, r.clearance.scoop_slack2, gx, gy)) return -1;
+  // The nearest puck within a cell is also the nearest within the tolerance, if it lies that near.
+  const NearestPuck n = measure(w, r, gx, gy);
+  return n.d2 <= w.derived.scoop_tolerance2 ? n.puck : -1;
+}
+
+bool microswitch_through_clearance(const Scenario& s, World& w, int robot) {
+  Robot& r = w.robots[robot];
+  if (r.held_puck < 0) return false;
+  double gx = 0.0, gy = 0.0;
+  gripper_point(w.derived, r, gx, gy);
+  if (still_clear(w, r.clearance, r.clearance.microswitch_slack2, gx, gy)) return false;
+  if (measure(w, r, gx, gy).d2 > w.derived.microswitch_reach2) return false;
+  return microswitch(s, w, robot);
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,26 @@
+// Rules 1 and 2 at every physics step (SPEC 3), without a puck query while neither can fire (issue 2: speed).
+// Between two steps a scoop centre moves by about a millimetre, and the floor pucks only change when one is
+// taken (which cannot bring a puck nearer) or laid down (puck_grid.insertions changes). So one measurement of
+// the nearest floor puck tells for many steps that the scoop is empty and the microswitch open, exactly:
+// both answers are those of puck_in_scoop and microswitch.
+#pragma once
+
+#include "stigmergy/world.hpp"
+
+namespace stigmergy {
+
+struct NearestPuck {
+  int puck = -1;     // -1: no floor puck within the reach
+  double d2 = 0.0;   // its squared distance, or the reach squared
+};
+
+// The floor puck nearest to (x, y) within reach_m of it; equal distances go to the lowest index.
+NearestPuck nearest_floor_puck(const World& w, double x_m, double y_m, double reach_m);
+
+// Rule 1's question: puck_in_scoop(s, w, robot), asked through the robot's clearance.
+int scoop_through_clearance(const Scenario& s, World& w, int robot);
+
+// Rule 2's question: microswitch(s, w, robot), asked through the robot's clearance.
+bool microswitch_through_clearance(const Scenario& s, World& w, int robot);
+
+}  // namespace stigmergy
