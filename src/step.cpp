@@ -13,6 +13,9 @@ namespace stigmergy {
 
 namespace {
 
+// Rounding margin on a contact clearance: the distances carry errors near 1e-16 m.
+constexpr double kContactRounding_m = 1e-9;
+
 // Sense and decide, at decisions only (every decision_period_s). While Rule 2's back-up runs, the robot is
 // in an open-loop manoeuvre and its controller is not consulted.
 void sense_and_decide(const Scenario& s, World& w) {
@@ -86,6 +89,9 @@ void resolve_contacts(const Scenario& s, World& w) {
   const double min_d = 2.0 * R, min_d2 = min_d * min_d;
   const double x_max = s.arena.width_m - R, y_max = s.arena.height_m - R;
   const int m = static_cast<int>(w.robots.size());
+  // The farthest any robot got since the last contacts stage (|dx| + |dy| bounds the distance): two robots
+  // came at most twice that nearer to each other.
+  double travel = 0.0;
   for (Robot& r : w.robots) {
     const double x = std::clamp(r.x_m, R, x_max), y = std::clamp(r.y_m, R, y_max);
     if (x != r.x_m || y != r.y_m) {
@@ -93,7 +99,9 @@ void resolve_contacts(const Scenario& s, World& w) {
       r.x_m = x;
       r.y_m = y;
     }
+    travel = std::max(travel, std::abs(x - r.contact_clearance.x_m) + std::abs(y - r.contact_clearance.y_m));
   }
+  travel *= 2.0;
   // Moves r by `amount` along (ux, uy), sliding along any wall in the way; returns how far it got along it.
   auto push = [&](Robot& r, double ux, double uy, double amount) {
     const double x = r.x_m + amount * ux, y = r.y_m + amount * uy;
@@ -103,7 +111,7 @@ void resolve_contacts(const Scenario& s, World& w) {
     r.y_m = cy;
     return got;
   };
-  bool moved = true;
+  bool moved = true, pushed = false;
   for (int pass = 0; pass < kPasses && moved; ++pass) {
     // The grid must hold where the robots are now (after the move, or the last pass), or a pair that has
     // just come into contact across a cell border is missed.
@@ -111,9 +119,23 @@ void resolve_contacts(const Scenario& s, World& w) {
     moved = false;
     for (int i = 0; i < m; ++i) {
       Robot& a = w.robots[i];
+      // Until the first push every robot stands where the step's move left it, and a robot whose clearance
+      // outlasts the travel touches no other (issue 2: speed); the pairs met are those of the full search.
+      const bool unpushed = !pushed;
+      ContactClearance& c = a.contact_clearance;
+      if (unpushed && c.slack_m > travel) {
+        c.slack_m -= travel;
+        continue;
+      }
+      double nearest2 = std::numeric_limits<double>::infinity();
       w.robot_grid.for_each_near(a.x_m, a.y_m, min_d, [&](int j) {
-        if (j <= i) return true;
+        if (j == i) return true;
         Robot& b = w.robots[j];
+        if (unpushed) {
+          const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+          nearest2 = std::min(nearest2, dx * dx + dy * dy);
+        }
+        if (j < i) return true;
         for (int it = 0; it < kPairIterations; ++it) {
           double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
           const double d2 = dx * dx + dy * dy;
@@ -132,15 +154,26 @@ void resolve_contacts(const Scenario& s, World& w) {
           const double got_b = push(b, dx, dy, 2.0 * half - got_a);
           if (got_a + got_b < 2.0 * half) push(a, -dx, -dy, 2.0 * half - got_a - got_b);
           if (pass == 0 && it == 0) ++w.counters.robot_contacts;
-          moved = true;
+          moved = pushed = true;
         }
         return true;
       });
+      // No robot nearer than the nearest one met, nor than the edge of the cells searched.
+      if (unpushed) {
+        const double clear = std::min(std::sqrt(nearest2), w.robot_grid.unvisited_distance(a.x_m, a.y_m, min_d));
+        c.slack_m = clear - min_d - kContactRounding_m;
+      }
     }
   }
   // After a pass without overlaps the grid is already current; only a jam that used every pass moved since.
   if (moved)
     for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
+  // Pushes moved robots after their clearances were measured: measure them all again at the next step.
+  for (Robot& r : w.robots) {
+    r.contact_clearance.x_m = r.x_m;
+    r.contact_clearance.y_m = r.y_m;
+    if (pushed) r.contact_clearance.slack_m = -1.0;
+  }
 }
 
 // Where a released or carried puck lies: at the scoop centre, but never through a wall (the gripper

@@ -2,8 +2,10 @@
 // The scenario stays const; every simulation function is (const Scenario&, World&) or reads a const World.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -38,6 +40,19 @@ struct CellGrid {
   // Moves an item to the cell of (x, y) if it is not there already.
   void update(int item, double x_m, double y_m);
   void clear();
+  // How far from (x, y) lies every item that for_each_near(x, y, reach) does not visit: the distance to the
+  // nearest inner edge of the block of cells it reads (the arena's border cells reach to infinity). Up to
+  // rounding: x * inv_cell carries an error near 1e-16 of a cell.
+  double unvisited_distance(double x_m, double y_m, double reach_m) const {
+    const int x0 = column(x_m - reach_m), x1 = column(x_m + reach_m);
+    const int y0 = row(y_m - reach_m), y1 = row(y_m + reach_m);
+    double d = std::numeric_limits<double>::infinity();
+    if (x0 > 0) d = std::min(d, x_m - x0 * cell_m);
+    if (x1 < cols - 1) d = std::min(d, (x1 + 1) * cell_m - x_m);
+    if (y0 > 0) d = std::min(d, y_m - y0 * cell_m);
+    if (y1 < rows - 1) d = std::min(d, (y1 + 1) * cell_m - y_m);
+    return d;
+  }
 
   // Calls f(item) for every item in the cells that overlap the square of half-side `reach` around (x, y):
   // one cell in most queries, at most four when reach is below a cell. f returns false to stop.
@@ -83,6 +98,13 @@ struct GripperClearance {
   std::uint64_t puck_insertions = 0;     // puck_grid.insertions at the measurement
 };
 
+// The contacts' shortcut (issue 2: speed): where the robot stood after the last contacts stage, and how much
+// nearer than then any other robot may come before the two could touch; negative: search at the next step.
+struct ContactClearance {
+  double x_m = 0.0, y_m = 0.0;
+  double slack_m = -1.0;
+};
+
 // One robot's state. The hot pose fields come first; the per-robot controller and generator follow.
 struct Robot {
   double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
@@ -91,7 +113,8 @@ struct Robot {
   int held_puck = -1;
   int backup_steps_left = 0;  // Rule 2: physics steps of the back-up still to go
   bool backup_ended = false;
-  GripperClearance clearance;
+  GripperClearance gripper_clearance;
+  ContactClearance contact_clearance;
   Command command;
   Readings readings;
   std::unique_ptr<Controller> controller;

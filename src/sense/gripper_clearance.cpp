@@ -19,7 +19,7 @@ NearestPuck measure(World& w, Robot& r, double gx, double gy) {
   const NearestPuck n = nearest_floor_puck(w, gx, gy, d.puck_cell_m);
   const double clearance = std::sqrt(n.d2) - kRounding_m;
   const double scoop = clearance - d.scoop_tolerance_m, touch = clearance - d.microswitch_reach_m;
-  GripperClearance& c = r.clearance;
+  GripperClearance& c = r.gripper_clearance;
   c.x_m = gx;
   c.y_m = gy;
   c.scoop_slack2 = scoop > 0.0 ? scoop * scoop : -1.0;
@@ -40,7 +40,7 @@ int scoop_through_clearance(const Scenario&, World& w, int robot) {
   Robot& r = w.robots[robot];
   double gx = 0.0, gy = 0.0;
   gripper_point(w.derived, r, gx, gy);
-  if (still_clear(w, r.clearance, r.clearance.scoop_slack2, gx, gy)) return -1;
+  if (still_clear(w, r.gripper_clearance, r.gripper_clearance.scoop_slack2, gx, gy)) return -1;
   // The nearest puck within a cell is also the nearest within the tolerance, if it lies that near.
   const NearestPuck n = measure(w, r, gx, gy);
   return n.d2 <= w.derived.scoop_tolerance2 ? n.puck : -1;
@@ -51,7 +51,7 @@ bool microswitch_through_clearance(const Scenario& s, World& w, int robot) {
   if (r.held_puck < 0) return false;
   double gx = 0.0, gy = 0.0;
   gripper_point(w.derived, r, gx, gy);
-  if (still_clear(w, r.clearance, r.clearance.microswitch_slack2, gx, gy)) return false;
+  if (still_clear(w, r.gripper_clearance, r.gripper_clearance.microswitch_slack2, gx, gy)) return false;
   if (measure(w, r, gx, gy).d2 > w.derived.microswitch_reach2) return false;
   return microswitch(s, w, robot);
 }
