@@ -82,9 +82,10 @@ bool wait_for_lines(const fs::path& journal, int lines, pid_t pid) {
 
 class ReproduceResume : public stigmergy::testing::CliTest {
  protected:
-  // 3 runs per setting, capped at 200 minutes: long enough for a kill to land in the middle.
+  // 3 runs per setting, capped at 60 minutes: long enough for a kill to land in the middle, short enough for
+  // the sanitizer builds.
   std::vector<std::string> sweep(const std::string& out, const std::string& jobs, bool resume) const {
-    std::vector<std::string> args{"reproduce", "--runs",      "3", "--max-minutes", "200", "--seed", "5",
+    std::vector<std::string> args{"reproduce", "--runs",      "3", "--max-minutes", "60",  "--seed", "5",
                                   "--jobs",    jobs,          "--out", (scratch_ / out).string()};
     if (resume) args.push_back("--resume");
     return args;

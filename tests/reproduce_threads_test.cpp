@@ -27,7 +27,7 @@ class ReproduceThreads : public testing::CliTest {
     ReproduceOptions o;
     o.base = paper_scenario();
     o.base.seed = 3;
-    o.base.measure.max_minutes = 40;
+    o.base.measure.max_minutes = 20;
     o.runs = 3;
     o.jobs = jobs;
     o.out_dir = (scratch_ / out).string();
