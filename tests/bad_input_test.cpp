@@ -452,7 +452,11 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
       fs::permissions(scratch_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                            fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
       // Root writes into a 0555 directory regardless: run the program as nobody, as a user would be.
-      if (::geteuid() == 0) prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+      if (::geteuid() == 0) {
+        prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+        if (std::system((prefix + " test -x '" + std::string(STIGMERGY_BINARY) + "'").c_str()) != 0)
+          GTEST_SKIP() << "root, and the binary cannot be run as nobody (setpriv missing, or its directory closed)";
+      }
       break;
   }
 

@@ -173,12 +173,13 @@ TEST_F(ReproduceResume, SeveralKillsAtRandomMomentsLoseNothing) {
   const double whole_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const int total_runs = journalled_runs(scratch_ / "whole" / ".journal.jsonl");
 
-  // Each attempt resumes what the last one left and is killed after a random delay in [0, whole_s / 4]: on
-  // average an eighth of the sweep each time, so most kills land in the middle of something (a run, a journal
-  // append, the header, the final files).
+  // Each attempt resumes what the last one left and is killed after a random delay in [0, whole_s / 8]: on
+  // average a sixteenth of the sweep each time, so the kills land in the middle of something (a run, a journal
+  // append, the header, the final files), and the first three always land, even should later attempts run
+  // twice as fast as the reference.
   const fs::path dir = scratch_ / "cut", journal = dir / ".journal.jsonl";
   std::mt19937 moments(20261213);
-  std::uniform_real_distribution<double> delay_s(0.0, whole_s / 4);
+  std::uniform_real_distribution<double> delay_s(0.0, whole_s / 8);
   int kills = 0;
   for (int attempt = 0; attempt < 8; ++attempt) {
     const pid_t pid = spawn(quick("cut"), scratch_ / "kill-out.txt", scratch_ / "kill-err.txt");
@@ -208,8 +209,10 @@ TEST_F(ReproduceResume, SeveralKillsAtRandomMomentsLoseNothing) {
     EXPECT_EQ(read_text(dir / name), read_text(scratch_ / "whole" / name)) << name << " differs after " << kills
                                                                            << " kills";
   EXPECT_EQ(journalled_runs(journal), total_runs);
-  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     EXPECT_NE(e.path().extension(), ".tmp") << "left behind: " << e.path();
+    EXPECT_NE(e.path().filename().string().rfind(".stigmergy-staging-", 0), 0u) << "left behind: " << e.path();
+  }
 }
 
 }  // namespace

@@ -24,8 +24,9 @@ class StagedOutput {
   const std::string& out_dir() const { return out_dir_; }
 
   // Moves every file of the staging directory into the output directory (renames within one file system),
-  // first removing the output directory's files that `obsolete` names and that were not staged again
-  // (e.g. snapshots of an earlier run), then removes the staging directory.
+  // then removes the output directory's files that `obsolete` names and that were not staged again (e.g.
+  // snapshots of an earlier run), then the staging directory. Between the first and the last rename a kill
+  // leaves some files new and some old: the window is a few renames long.
   void commit(const std::function<bool(const std::string& name)>& obsolete = {});
 
  private:
@@ -35,7 +36,7 @@ class StagedOutput {
   bool committed_ = false;
 };
 
-// The staging directories' name prefix (followed by the process id).
+// The staging directories' name prefix (followed by host, process id and a counter).
 inline constexpr const char* kStagingPrefix = ".stigmergy-staging-";
 
 }  // namespace stigmergy

@@ -1,6 +1,7 @@
 #include "experiment/reproduce_journal.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -132,8 +133,14 @@ JournalContents read_journal(const std::string& path) {
 }
 
 JournalWriter::JournalWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  // No symlink followed, and no FIFO or device written to (which could hang or truncate something else).
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd_ < 0) fail(path, fmt::format("cannot be opened for writing: {}", std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fail(path, "is not a regular file; delete it or choose another --out");
+  }
   size_ = static_cast<off_t>(keep_bytes);
   if (::ftruncate(fd_, size_) != 0 || ::lseek(fd_, size_, SEEK_SET) < 0) {
     const int e = errno;

@@ -35,6 +35,7 @@ void CellGrid::remove(int item) {
 }
 
 void CellGrid::update(int item, double x_m, double y_m) {
+  ++insertions;  // an item moved, even within its cell: a cached "nothing near" no longer holds
   if (cell_index(x_m, y_m) == cell_of[item]) return;
   remove(item);
   insert(item, x_m, y_m);
