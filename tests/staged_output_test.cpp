@@ -1,8 +1,5 @@
 // StagedOutput: files appear in the output directory only on commit, all together; without a commit the
 // directory stays as it was; orphaned staging directories of this host are swept, others' are left alone.
-#include <unistd.h>
-
-#include <cctype>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -23,16 +20,6 @@ using testing::write_file;
 std::set<std::string> names(const fs::path& dir) {
   std::set<std::string> out;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
-  return out;
-}
-
-// The host as staging directory names spell it (letters, digits and '-' kept, the rest '_').
-std::string host() {
-  char name[256] = {};
-  ::gethostname(name, sizeof name - 1);
-  std::string out(name);
-  for (char& c : out)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
   return out;
 }
 
@@ -70,9 +57,9 @@ TEST_F(StagedOutputTest, WithoutACommitTheDirectoryStaysAsItWas) {
 
 TEST_F(StagedOutputTest, OrphansOfThisHostAreSweptOthersAreLeftAlone) {
   const fs::path out = scratch_ / "out";
-  const std::string dead = std::string(kStagingPrefix) + host() + "-999999999-0";  // above any pid_max
+  const std::string dead = std::string(kStagingPrefix) + staging_host_name() + "-999999999-0";  // above any pid_max
   const std::string elsewhere = std::string(kStagingPrefix) + "another-host-1-0";
-  const std::string alive = std::string(kStagingPrefix) + host() + "-1-0";  // pid 1 is always alive
+  const std::string alive = std::string(kStagingPrefix) + staging_host_name() + "-1-0";  // pid 1 is always alive
   for (const std::string& d : {dead, elsewhere, alive}) fs::create_directories(out / d);
   const StagedOutput staged(out.string());
   EXPECT_FALSE(fs::exists(out / dead));

@@ -25,6 +25,10 @@ inline constexpr const char* kPucksCsvHeader = "minute,puck,x_m,y_m,held_by\n";
 // created here.
 bool prepare_output_dir(const std::string& dir);
 
+// Writes all of `bytes` to `fd` (retrying short writes and EINTR), then fsyncs it; 0, or the errno of the
+// failure (ENOSPC for a write that makes no progress).
+int write_durably(int fd, const std::string& bytes);
+
 // Writes `content` to `path` through `path.tmp`, fsync and a rename; a failed write (a full disk) removes
 // the temporary file, leaves `path` as it was, and throws InputError naming the file and the system's reason.
 void write_file_atomic(const std::string& path, const std::string& content);

@@ -38,5 +38,7 @@ class StagedOutput {
 
 // The staging directories' name prefix (followed by host, process id and a counter).
 inline constexpr const char* kStagingPrefix = ".stigmergy-staging-";
+// This host's name as staging directory names spell it: letters, digits and '-' kept, the rest '_'.
+std::string staging_host_name();
 
 }  // namespace stigmergy

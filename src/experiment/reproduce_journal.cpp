@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stigmergy/error.hpp"
+#include "stigmergy/outputs.hpp"
 
 namespace stigmergy {
 
@@ -156,21 +157,8 @@ JournalWriter::~JournalWriter() {
 void JournalWriter::append(const std::string& line) {
   const std::lock_guard<std::mutex> lock(mutex_);
   if (!broken_.empty()) fail(path_, broken_);
-  const char* p = line.data();
-  std::size_t left = line.size();
-  int error = 0;
-  while (left > 0) {
-    const ssize_t n = ::write(fd_, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = n < 0 ? errno : ENOSPC;
-      break;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
   // Durable before the run counts as done: a power cut then loses at most the line being written.
-  if (error == 0 && ::fsync(fd_) != 0) error = errno;
+  const int error = write_durably(fd_, line);
   if (error != 0) {
     // Cut the torn line off, so that the journal stays whole lines for --resume. Should even that fail, the
     // torn line stays last (resume discards it), since nothing is appended after it.

@@ -117,25 +117,25 @@ bool prepare_output_dir(const std::string& dir) {
   return created;
 }
 
+int write_durably(int fd, const std::string& bytes) {
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return n < 0 ? errno : ENOSPC;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return ::fsync(fd) != 0 ? errno : 0;
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(Problem{path, "", "", fmt::format("cannot be written: {}", std::strerror(errno))});
-  const char* p = content.data();
-  std::size_t left = content.size();
-  int error = 0;
-  while (left > 0 && error == 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = n < 0 ? errno : ENOSPC;
-      break;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
   // Durable before the rename, so that a crash never leaves an empty file under the final name.
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  int error = write_durably(fd, content);
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) {
     ::unlink(tmp.c_str());

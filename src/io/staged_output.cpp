@@ -21,15 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string host_name() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0) return "host";
-  std::string out(name);
-  for (char& c : out)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
-  return out.empty() ? "host" : out;
-}
-
 // Staging directories are named PREFIX<host>-<pid>-<n>: unique per StagedOutput, and the host tells a
 // directory shared between machines (NFS, a container volume) where a pid means nothing.
 std::atomic<unsigned> g_instances{0};
@@ -53,9 +44,18 @@ bool is_orphan(const std::string& name, const std::string& host) {
 
 }  // namespace
 
+std::string staging_host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "host";
+  std::string out(name);
+  for (char& c : out)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  return out.empty() ? "host" : out;
+}
+
 StagedOutput::StagedOutput(std::string out_dir) : out_dir_(std::move(out_dir)) {
   created_out_dir_ = prepare_output_dir(out_dir_);
-  const std::string host = host_name();
+  const std::string host = staging_host_name();
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(out_dir_, ec))
     if (is_orphan(e.path().filename().string(), host)) fs::remove_all(e.path(), ec);
