@@ -21,13 +21,15 @@ constexpr double kContactRounding_m = 1e-9;
 void sense_and_decide(const Scenario& s, World& w) {
   const int m = static_cast<int>(w.robots.size());
   for (int i = 0; i < m; ++i) {
+    if (w.robots[i].backup_steps_left > 0) continue;
+    RobotControl& c = w.controls[i];
+    c.readings = read_sensors(s, w, i, c.controller->uses_concentration());
+  }
+  for (int i = 0; i < m; ++i) {
     Robot& r = w.robots[i];
     if (r.backup_steps_left > 0) continue;
-    r.readings = read_sensors(s, w, i, r.controller->uses_concentration());
-  }
-  for (Robot& r : w.robots) {
-    if (r.backup_steps_left > 0) continue;
-    r.controller->decide(r.readings, r.rng, r.command);
+    RobotControl& c = w.controls[i];
+    c.controller->decide(c.readings, c.rng, r.command);
     r.backup_ended = false;
   }
 }

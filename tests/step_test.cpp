@@ -33,7 +33,7 @@ class Driver final : public Controller {
 };
 
 void drive(World& w, int robot, double heading_rad) {
-  w.robots[robot].controller = std::make_unique<Driver>(heading_rad);
+  w.controls[robot].controller = std::make_unique<Driver>(heading_rad);
 }
 
 TEST(Step, Rule1TakesAPuckRightAhead) {

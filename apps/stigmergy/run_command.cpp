@@ -57,7 +57,7 @@ int run(const RunArgs& args) {
     trace = network_trace_header(static_cast<int>(s.network.antibodies.size()));
     options.on_start = [&trace](World& w) {
       for (int i = 0; i < static_cast<int>(w.robots.size()); ++i)
-        observe_network(*w.robots[i].controller,
+        observe_network(*w.controls[i].controller,
                         [&trace, i](const NetworkUpdate& u) { append_network_trace_row(trace, i, u); });
     };
   }

@@ -21,6 +21,7 @@ struct Antibody {
   AntigenType idiotope_type = AntigenType::kNone;  // kNone: the antibody disallows nobody
   std::string idiotope;  // 5 characters, empty when idiotope_type is kNone
   double natural_death = 4.5;  // k_i of eq. 2
+  bool operator==(const Antibody&) const = default;
 };
 
 struct Network {
@@ -35,6 +36,7 @@ struct Network {
   double squash_offset = 0.5;     // a_i = 1 / (1 + exp(offset - A_i)) (Ishiguro's squashing)
   double selection_threshold = 0.19242552380635635;  // sigma(level_min) + 0.01
   std::vector<Antibody> antibodies;
+  bool operator==(const Network&) const = default;
 };
 
 // SPEC.md section 4's table (12 antibodies), the paper's default network.

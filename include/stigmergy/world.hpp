@@ -105,7 +105,10 @@ struct ContactClearance {
   double slack_m = -1.0;
 };
 
-// One robot's state. The hot pose fields come first; the per-robot controller and generator follow.
+// One robot's physical state, read and written at every physics step. Kept compact (about 200 bytes) and
+// apart from the controller and its generator (RobotControl, 2.6 KB, touched only at decisions), so that the
+// stages that run every step sweep a dense array: at 10,000 robots it is 2 MB instead of 28 (issue 11).
+// The pose comes first, three consecutive doubles at a fixed stride of sizeof(Robot), for zero-copy views.
 struct Robot {
   double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
   double cos_theta = 1.0, sin_theta = 0.0;  // of theta_rad, kept in step with it
@@ -116,6 +119,11 @@ struct Robot {
   GripperClearance gripper_clearance;
   ContactClearance contact_clearance;
   Command command;
+};
+
+// What only a robot's decisions touch: its controller, the generator of its random draws (habit 10:
+// derived from seed, run and robot) and the readings of its last decision.
+struct RobotControl {
   Readings readings;
   std::unique_ptr<Controller> controller;
   Rng rng;
@@ -133,6 +141,7 @@ struct World {
   double time_s = 0.0;
   Derived derived;
   std::vector<Robot> robots;
+  std::vector<RobotControl> controls;  // one per robot, same index
   // Pucks as structure of arrays: the detectors and the cluster count sweep x and y alone.
   std::vector<double> puck_x, puck_y;
   std::vector<int> puck_holder;  // robot index or kFloor

@@ -2,6 +2,7 @@
 // stage of step.cpp), and Rule 3a: at every decision the immune network of eq. 2 picks an action, the
 // arbitration between goal following and obstacle avoidance.
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "control/controllers.hpp"
@@ -16,12 +17,25 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
+// The compiled network is constant (affinity tables of about 9 KB), so every robot of a world, and every
+// world of a thread, shares one copy instead of compiling its own: 10,000 robots then keep one table hot in
+// the cache rather than 90 MB of copies (issue 11). One per thread, so that parallel runs need no lock.
+std::shared_ptr<const ImmuneNetwork> compiled(const Network& network) {
+  thread_local Network last;
+  thread_local std::shared_ptr<const ImmuneNetwork> net;
+  if (!net || !(last == network)) {
+    net = std::make_shared<const ImmuneNetwork>(network);
+    last = network;
+  }
+  return net;
+}
+
 class ImmuneNavigator final : public Controller, public ObservableNetwork {
  public:
   explicit ImmuneNavigator(const Scenario& s)
       : behaviour_(s.behaviour),
-        network_(s.network),
-        state_(network_.rest()),
+        network_(compiled(s.network)),
+        state_(network_->rest()),
         turn_back_rad_(s.behaviour.turn_back_deg * kDegToRad),
         reached_heading_rad_(s.behaviour.reached_heading_rad) {}
 
@@ -44,12 +58,12 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
     goal_ = goal_sector(in.concentration, in.holding, goal_, rng);
     unsigned obstacle = 0;
     for (int k = 0; k < kSectors; ++k) obstacle = (obstacle << 1) | (in.obstacle[k] ? 1u : 0u);
-    network_.update(obstacle, goal_epitope(goal_), state_);
-    const int selected = network_.winner(state_);
+    network_->update(obstacle, goal_epitope(goal_), state_);
+    const int selected = network_->winner(state_);
     const int winner = selected >= 0 ? selected : winner_;  // below threshold: keep the previous action
 
     if (winner >= 0) {
-      const Action action = network_.antibody(winner).action;
+      const Action action = network_->antibody(winner).action;
       // Re-anchor when the winner changes, when a turn has reached its heading (so that a persistent
       // obstacle gives a continued turn), and after Rule 2's back-up, which replaced the reference
       // (SPEC 3).
@@ -70,7 +84,7 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
 
     if (observer_) {
       observer_(NetworkUpdate{in.time_s, in.pose, in.holding, in.obstacle, goal_ == kNoGoal ? 0 : goal_ + 1,
-                              winner + 1, std::span<const double>(state_.concentration.data(), network_.size())});
+                              winner + 1, std::span<const double>(state_.concentration.data(), network_->size())});
     }
   }
 
@@ -91,7 +105,7 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
 
   BehaviourParams behaviour_;
   bool turning_ = false;  // the random turn after a back-up is under way
-  ImmuneNetwork network_;
+  std::shared_ptr<const ImmuneNetwork> network_;
   ImmuneState state_;  // A persists between decisions: the network's "system-level" memory (SPEC 4)
   double turn_back_rad_;
   double reached_heading_rad_;

@@ -74,6 +74,19 @@ ImmuneNetwork::ImmuneNetwork(const Network& net)
     }
     row_begin_.push_back(static_cast<int>(coupling_index_.size()));
   }
+  for (int i = 0; i < n; ++i) {
+    double low = 0.0, high = 0.0;
+    std::uint64_t coupled = 0;
+    for (int c = row_begin_[i]; c < row_begin_[i + 1]; ++c) {
+      const double w = coupling_weight_[c];
+      low += w < 0.0 ? w * 1.0 : w * 0.0;
+      high += w > 0.0 ? w * 1.0 : w * 0.0;
+      coupled |= std::uint64_t{1} << coupling_index_[c];
+    }
+    network_low_.push_back(low);
+    network_high_.push_back(high);
+    coupled_.push_back(coupled);
+  }
   sigma_min_ = squash(level_min_);
   sigma_max_ = squash(level_max_);
 }
@@ -107,17 +120,51 @@ void ImmuneNetwork::update(unsigned obstacle_epitope, unsigned goal_epitope, Imm
 
   double* A = state.level.data();
   double* a = state.concentration.data();
-  for (int i = 0; i < n; ++i) a[i] = sigma(A[i]);
+  // A level on a clip bound whose rate cannot leave it (speed only, issue 11): at level_max, a rate that is
+  // never negative, i.e. (network + drive) >= 0 even at the network term's lower bound, since a_i >= 0; at
+  // level_min, never positive. Such a level computes A_i = its bound and a_i = sigma(bound) in every
+  // sub-iteration, so it is held there without computing them; the others are updated as before.
+  std::array<int, kMaxAntibodies> active;
+  int active_count = 0;
+  for (int i = 0; i < n; ++i) {
+    a[i] = sigma(A[i]);
+    const bool held = (A[i] == level_max_ && network_low_[i] + drive[i] >= 0.0) ||
+                      (A[i] == level_min_ && network_high_[i] + drive[i] <= 0.0);
+    if (!held) active[active_count++] = i;
+  }
   const int* index = coupling_index_.data();
   const double* weight = coupling_weight_.data();
+  std::uint64_t active_mask = 0;
+  for (int k = 0; k < active_count; ++k) active_mask |= std::uint64_t{1} << active[k];
+  // Row i's network term, and its sum up to its first term from an active level: that part is the same sum
+  // of the same numbers in every sub-iteration, so it is added once.
+  std::array<double, kMaxAntibodies> network, held_part;
+  std::array<int, kMaxAntibodies> first_active;
+  for (int k = 0; k < active_count; ++k) {
+    const int i = active[k];
+    double sum = 0.0;
+    int c = row_begin_[i];
+    for (; c < row_begin_[i + 1] && (active_mask >> index[c] & 1u) == 0; ++c) sum += weight[c] * a[index[c]];
+    held_part[i] = sum;
+    first_active[i] = c;
+    for (; c < row_begin_[i + 1]; ++c) sum += weight[c] * a[index[c]];
+    network[i] = sum;
+  }
+  std::uint64_t moved = 0;
   for (int it = 0; it < sub_iterations_; ++it) {
     // Synchronous: every A_i from the same a; then a = sigma(A) for the next sub-iteration, recomputed
-    // only where A_i moved (a level held at a clip bound keeps its a).
-    std::uint64_t moved = 0;
-    for (int i = 0; i < n; ++i) {
-      double network = 0.0;
-      for (int c = row_begin_[i]; c < row_begin_[i + 1]; ++c) network += weight[c] * a[index[c]];
-      const double rate = (network + drive[i]) * a[i];  // eq. 2
+    // only where A_i moved (a level held at a clip bound keeps its a). A network term whose a_j did not
+    // change is the same sum of the same numbers, and is kept.
+    const std::uint64_t changed = moved;
+    moved = 0;
+    for (int k = 0; k < active_count; ++k) {
+      const int i = active[k];
+      if ((changed & coupled_[i]) != 0) {
+        double sum = held_part[i];
+        for (int c = first_active[i]; c < row_begin_[i + 1]; ++c) sum += weight[c] * a[index[c]];
+        network[i] = sum;
+      }
+      const double rate = (network[i] + drive[i]) * a[i];  // eq. 2
       const double next = std::clamp(A[i] + step_ * rate, level_min_, level_max_);
       if (next != A[i]) moved |= std::uint64_t{1} << i;
       A[i] = next;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -74,6 +75,11 @@ class ImmuneNetwork {
   std::vector<int> row_begin_;
   std::vector<int> coupling_index_;
   std::vector<double> coupling_weight_;
+  std::vector<std::uint64_t> coupled_;  // per row i: bit j set when C_ij != 0
+  // Bounds on row i's network term whatever the concentrations (each a_j lies in [0, 1]): the same sum in
+  // the same order with every term at its extreme, so that, rounding being monotone, the computed term
+  // always lies within them. They let update() skip the levels provably held at a clip bound.
+  std::vector<double> network_low_, network_high_;
   double step_ = 0.5, level_min_ = -1.0, level_max_ = 1.5, offset_ = 0.5, threshold_ = 0.0;
   int sub_iterations_ = 20;
   double sigma_min_ = 0.0, sigma_max_ = 0.0;  // sigma at the clip bounds, where levels often rest

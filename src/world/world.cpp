@@ -67,6 +67,7 @@ World make_world(const Scenario& s, std::uint64_t run) {
     poses = random_robot_poses(s, placement);
   }
   w.robots.resize(m);
+  w.controls.resize(m);
   for (int i = 0; i < m; ++i) {
     Robot& r = w.robots[i];
     r.x_m = poses[i].x_m;
@@ -74,8 +75,8 @@ World make_world(const Scenario& s, std::uint64_t run) {
     r.theta_rad = std::remainder(poses[i].theta_rad, 2.0 * std::numbers::pi);
     r.cos_theta = std::cos(r.theta_rad);
     r.sin_theta = std::sin(r.theta_rad);
-    r.rng = Rng(mix_seed(s.seed, run, kRobotStreamBase + static_cast<std::uint64_t>(i)));
-    r.controller = make_controller(s);
+    w.controls[i].rng = Rng(mix_seed(s.seed, run, kRobotStreamBase + static_cast<std::uint64_t>(i)));
+    w.controls[i].controller = make_controller(s);
   }
   // Cells as wide as the IR reach plus a robot radius: an IR query reads at most 3 x 3 cells, a contact
   // query at most 2 x 2.
