@@ -6,7 +6,9 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stigmergy/rng.hpp"
@@ -48,6 +50,24 @@ struct Command {
 Command track_from(const Pose& pose, double heading_rad, double time_s);
 Command turn_on_spot(double rate_radps, double angle_rad);  // angle_rad <= 0 or inf: until changed
 
+// What a controller is doing, for viewers, bindings and traces; the simulation never reads it. The spans
+// point into the controller and stay valid until its next decision.
+struct ControllerState {
+  // The behaviour in charge, in the paper's words: "rule5-until-clear" and "rule5-extra-turn" (Rule 5's
+  // two phases), "turn-after-backup", "goal-following" (Rules 3/4), "goal-search" (all pucks behind),
+  // "forward" (the random walk), "immune-network" (Rule 3a); "idle" before the first decision.
+  std::string_view behaviour = "idle";
+  int goal_sector = 0;  // the last goal sector 1..5 (S1..S5), 0 for none or unused
+  // The immune network (Rule 3a), empty for other controllers: the raw levels A_i and concentrations
+  // a_i = sigma(A_i) after the last update (eq. 2), the acting antibody 1..N (0 before any), and the
+  // epitopes of the two antigens as 5 bits, S1 the highest (paper section 3).
+  std::span<const double> antibody_level;
+  std::span<const double> antibody_concentration;
+  int winner = 0;
+  unsigned obstacle_epitope = 0;
+  unsigned goal_epitope = 0;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -56,6 +76,8 @@ class Controller {
   virtual bool uses_concentration() const { return true; }
   // One decision: read, update internal state, and set or keep `command`.
   virtual void decide(const Readings& readings, Rng& rng, Command& command) = 0;
+  // What it is doing now (introspection only).
+  virtual ControllerState state() const { return {}; }
 };
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const Scenario&)>;

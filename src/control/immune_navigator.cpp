@@ -44,6 +44,8 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
     goal_ = goal_sector(in.concentration, in.holding, goal_, rng);
     unsigned obstacle = 0;
     for (int k = 0; k < kSectors; ++k) obstacle = (obstacle << 1) | (in.obstacle[k] ? 1u : 0u);
+    obstacle_ = obstacle;
+    updated_ = true;
     network_.update(obstacle, goal_epitope(goal_), state_);
     const int selected = network_.winner(state_);
     const int winner = selected >= 0 ? selected : winner_;  // below threshold: keep the previous action
@@ -74,6 +76,19 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
     }
   }
 
+  ControllerState state() const override {
+    ControllerState st;
+    st.behaviour = turning_ ? "turn-after-backup" : updated_ ? "immune-network" : "idle";
+    st.goal_sector = goal_ == kNoGoal ? 0 : goal_ + 1;
+    const auto n = static_cast<std::size_t>(network_.size());
+    st.antibody_level = std::span<const double>(state_.level.data(), n);
+    st.antibody_concentration = std::span<const double>(state_.concentration.data(), n);
+    st.winner = winner_ + 1;
+    st.obstacle_epitope = obstacle_;
+    st.goal_epitope = goal_epitope(goal_);
+    return st;
+  }
+
  private:
   // The actions' heading offsets (SPEC 3): LS/LM to the left (counter-clockwise), RS/RM to the right;
   // TurnBack short of 180 degrees, the tracker's unstable point, on a side drawn when it is chosen.
@@ -97,6 +112,8 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
   double reached_heading_rad_;
   int goal_ = kNoGoal;
   int winner_ = -1;  // the acting antibody, -1 until one has been selected
+  unsigned obstacle_ = 0;  // the obstacle epitope of the last update
+  bool updated_ = false;   // the network has run at least once
   double target_rad_ = 0.0;
   double turn_back_sign_ = 1.0;
   NetworkObserver observer_;

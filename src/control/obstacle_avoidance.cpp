@@ -54,6 +54,15 @@ bool ObstacleAvoidance::update(const Readings& in, Rng& rng, Command& command) {
   return true;
 }
 
+std::string_view ObstacleAvoidance::phase_name() const {
+  switch (phase_) {
+    case Phase::kIdle: return "";
+    case Phase::kUntilClear: return "rule5-until-clear";
+    case Phase::kExtraTurn: return "rule5-extra-turn";
+  }
+  return "";
+}
+
 Command random_turn(const BehaviourParams& p, Rng& rng) {
   const double side = rng.coin() ? 1.0 : -1.0;
   const double angle = rng.uniform(0.0, p.extra_turn_max_deg * std::numbers::pi / 180.0);

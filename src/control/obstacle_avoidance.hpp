@@ -2,6 +2,8 @@
 // it until the front sectors are clear, then on by a random extra angle, then hand back (SPEC 3).
 #pragma once
 
+#include <string_view>
+
 #include "stigmergy/controller.hpp"
 
 namespace stigmergy {
@@ -19,6 +21,8 @@ class ObstacleAvoidance {
   // True while Rule 5 commands the robot (it then owns `command`, drops disallowed).
   bool update(const Readings& in, Rng& rng, Command& command);
   bool active() const { return phase_ != Phase::kIdle; }
+  // The phase in ControllerState's words ("rule5-until-clear", "rule5-extra-turn"), or "" when idle.
+  std::string_view phase_name() const;
 
  private:
   enum class Phase { kIdle, kUntilClear, kExtraTurn };

@@ -33,6 +33,14 @@ class RandomWalk final : public Controller {
     command.drop_allowed = true;
   }
 
+  ControllerState state() const override {
+    ControllerState st;
+    if (avoidance_.active()) st.behaviour = avoidance_.phase_name();
+    else if (turning_) st.behaviour = "turn-after-backup";
+    else if (forward_) st.behaviour = "forward";
+    return st;
+  }
+
  private:
   BehaviourParams behaviour_;
   ObstacleAvoidance avoidance_;

@@ -62,6 +62,22 @@ class Rules final : public Controller {
     command.drop_allowed = true;
   }
 
+  ControllerState state() const override {
+    ControllerState st;
+    st.goal_sector = goal_ == kNoGoal ? 0 : goal_ + 1;
+    if (avoidance_.active()) {
+      st.behaviour = avoidance_.phase_name();
+      return st;
+    }
+    switch (mode_) {
+      case Mode::kNone: break;
+      case Mode::kFollowing: st.behaviour = "goal-following"; break;
+      case Mode::kSearching: st.behaviour = "goal-search"; break;
+      case Mode::kTurning: st.behaviour = "turn-after-backup"; break;
+    }
+    return st;
+  }
+
  private:
   enum class Mode { kNone, kFollowing, kSearching, kTurning };
   BehaviourParams behaviour_;
