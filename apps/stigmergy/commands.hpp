@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +28,7 @@ struct ScenarioOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> max_minutes;
   std::string network_file;
+  std::vector<std::string> sets;  // --set KEY=VALUE, applied after the file, before the other overrides
 
   void add_to(CLI::App& app, bool with_seed_and_cap = true);
   // Loads, applies the overrides, validates; throws InputError naming the option or key at fault.

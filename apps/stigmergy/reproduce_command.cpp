@@ -179,6 +179,10 @@ Action add_reproduce_command(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_option("--network", args->scenario.network_file, "Immune network file (TOML) for the immune settings")
       ->type_name("FILE");
+  cmd->add_option("--set", args->scenario.sets,
+                  "Set one scenario key for every run, as a scenario file would (repeatable): --set "
+                  "robots.speed_mps=0.08")
+      ->type_name("KEY=VALUE");
   cmd->add_option("--seed", args->scenario.seed, "Base seed; each run's seed is derived from it")->type_name("S");
   cmd->add_option("--out", args->out_dir, "Output directory (default results/)")->type_name("DIR");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");

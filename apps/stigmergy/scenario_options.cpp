@@ -14,6 +14,10 @@ void ScenarioOptions::add_to(CLI::App& app, bool with_seed_and_cap) {
   app.add_option("--robots", robots, "Number of robots (overrides the file)")->type_name("N");
   app.add_option("--network", network_file, "Immune network file (TOML) for --controller immune")
       ->type_name("FILE");
+  app.add_option("--set", sets,
+                 "Set one scenario key, as a scenario file would (repeatable): --set robots.speed_mps=0.08, "
+                 "--set network.alpha=1.5; applied over the file and --network, before the other options")
+      ->type_name("KEY=VALUE");
   if (with_seed_and_cap) {
     // CLI11 would read "-1" into the unsigned seed as 2^64 - 1 without a word: refuse it by its sign.
     app.add_option("--seed", seed, "Base seed of every random draw (overrides the file)")
@@ -28,6 +32,18 @@ void ScenarioOptions::add_to(CLI::App& app, bool with_seed_and_cap) {
 
 Scenario ScenarioOptions::build() const {
   Scenario s = scenario_file.empty() ? paper_scenario() : load_scenario(scenario_file);
+  // The network file before --set, so that --set network.alpha=... applies to it.
+  if (!network_file.empty()) s.network = load_network(network_file);
+  if (!sets.empty()) {
+    std::vector<KeyOverride> overrides;
+    for (const std::string& set : sets) {
+      const std::size_t eq = set.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw InputError(Problem{"--set", "", set, "must be KEY=VALUE, e.g. robots.speed_mps=0.08"});
+      overrides.push_back({set.substr(0, eq), parse_key_value(set.substr(eq + 1))});
+    }
+    s = override_scenario(s, overrides, "--set");
+  }
   if (controller) {
     s.controller = *controller;
     if (!is_controller(s.controller))
@@ -37,7 +53,6 @@ Scenario ScenarioOptions::build() const {
   if (robots) s.robots.count = *robots;
   if (seed) s.seed = *seed;
   if (max_minutes) s.measure.max_minutes = *max_minutes;
-  if (!network_file.empty()) s.network = load_network(network_file);
   // Overrides are named by their option when they are at fault.
   try {
     validate(s);

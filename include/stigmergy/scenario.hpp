@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "stigmergy/network.hpp"
@@ -114,6 +115,35 @@ void validate(const Scenario& scenario);
 Scenario load_scenario(const std::string& path);
 // The same from text; `path` names it in messages and anchors a relative network file.
 Scenario parse_scenario(const std::string& text, const std::string& path);
+
+// One key set to one value, as a line of a scenario file sets it: `robots.speed_mps` = 0.08. Sweeps
+// (experiment files' factors), `stigmergy run --set` and the Python bindings' Scenario.override all go
+// through override_scenario, so a key and its messages are the same everywhere. Besides every scalar key
+// of a scenario file in its dotted form, the keys are `network` (a network file, relative to the
+// override's source) and `network.<constant>` for the immune network's constants: alpha, beta,
+// euler_step, sub_iterations, level_min, level_max, squash_offset, selection_threshold, and
+// natural_death_scale, which multiplies every antibody's natural death k_i (eq. 2).
+using KeyValue = std::variant<bool, std::int64_t, double, std::string>;
+struct KeyOverride {
+  std::string key;
+  KeyValue value;
+  int line = 0;  // the line of `source` that sets it, for messages; 0 for none
+};
+
+// `base` with each override applied in order, then validated. Unknown keys, wrong types and invalid
+// values are InputError naming `source`, the key, the value and the line.
+Scenario override_scenario(const Scenario& base, const std::vector<KeyOverride>& overrides,
+                           const std::string& source);
+
+// A value written as on the right of a TOML `key = value` line (0.08, 4, true, "immune"); a bare word
+// that is not TOML (immune, random) is taken as a string, as a command line would mean it.
+KeyValue parse_key_value(const std::string& text);
+
+// The network constants that `network.<constant>` may set.
+const std::vector<std::string>& network_constant_keys();
+
+// A value as a scenario file would write it: 0.08, 4, true, "immune".
+std::string to_string(const KeyValue& value);
 
 // The number of physics steps in an interval that must be a whole number of steps.
 int steps_in(double interval_s, double dt_s);

@@ -2,6 +2,7 @@
 // another network without recompiling.
 #include <fmt/format.h>
 
+#include "io/scenario_reader.hpp"
 #include "io/toml_reader.hpp"
 #include "stigmergy/network.hpp"
 
@@ -32,6 +33,17 @@ bool parse_type(const std::string& s, AntigenType& t) {
 
 }  // namespace
 
+void read_network_constants(TomlReader& top, Network& n) {
+  top.read("alpha", n.alpha);
+  top.read("beta", n.beta);
+  top.read("euler_step", n.euler_step);
+  top.read("sub_iterations", n.sub_iterations);
+  top.read("level_min", n.level_min);
+  top.read("level_max", n.level_max);
+  top.read("squash_offset", n.squash_offset);
+  top.read("selection_threshold", n.selection_threshold);
+}
+
 Network load_network(const std::string& path) { return parse_network(read_text_file(path), path); }
 
 Network parse_network(const std::string& text, const std::string& path) {
@@ -42,14 +54,7 @@ Network parse_network(const std::string& text, const std::string& path) {
   ProblemList problems(path);
   TomlReader top(root, "", problems);
   top.read("name", n.name);
-  top.read("alpha", n.alpha);
-  top.read("beta", n.beta);
-  top.read("euler_step", n.euler_step);
-  top.read("sub_iterations", n.sub_iterations);
-  top.read("level_min", n.level_min);
-  top.read("level_max", n.level_max);
-  top.read("squash_offset", n.squash_offset);
-  top.read("selection_threshold", n.selection_threshold);
+  read_network_constants(top, n);
   const toml::array* list = top.array("antibody");
   top.reject_unknown();
   if (!list) problems.add("antibody", "missing", "a network file lists its antibodies as [[antibody]] tables");

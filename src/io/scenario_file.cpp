@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "io/scenario_reader.hpp"
 #include "io/toml_reader.hpp"
 #include "stigmergy/scenario.hpp"
 
@@ -11,7 +12,7 @@ namespace stigmergy {
 
 namespace {
 
-void read_poses(const toml::array& poses, const std::string& file, ProblemList& problems, std::vector<Pose>& out) {
+void read_poses(const toml::array& poses, ProblemList& problems, std::vector<Pose>& out) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const toml::table* t = poses[i].as_table();
     const std::string key = fmt::format("robots.pose[{}]", i);
@@ -32,7 +33,6 @@ void read_poses(const toml::array& poses, const std::string& file, ProblemList& 
     p.theta_rad = theta_deg * std::numbers::pi / 180.0;
     out.push_back(p);
   }
-  (void)file;
 }
 
 // Reports what could not be read together with what was read but is invalid, so that one attempt shows every
@@ -48,19 +48,11 @@ void validate_into(const Scenario& s, ProblemList& problems) {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path) { return parse_scenario(read_text_file(path), path); }
-
-Scenario parse_scenario(const std::string& text, const std::string& path) {
-  const toml::table root = parse_toml_text(text, path);
-  Scenario s = paper_scenario();
-  s.source = path;
-  s.name = std::filesystem::path(path).stem().string();
-  ProblemList problems(path);
+void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& problems, std::string& network_file) {
   TomlReader top(root, "", problems);
   top.read("name", s.name);
   top.read("controller", s.controller);
   top.read("seed", s.seed);
-  std::string network_file;
   top.read("network", network_file);
 
   if (const toml::table* t = top.table("arena")) {
@@ -87,7 +79,10 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     r.read("wheel_base_m", s.robots.wheel_base_m);
     r.read("max_wheel_speed_mps", s.robots.max_wheel_speed_mps);
     r.read("speed_mps", s.robots.speed_mps);
-    if (const toml::array* poses = r.array("pose")) read_poses(*poses, path, problems, s.robots.initial_poses);
+    if (const toml::array* poses = r.array("pose")) {
+      s.robots.initial_poses.clear();
+      read_poses(*poses, problems, s.robots.initial_poses);
+    }
     r.reject_unknown();
   }
   if (const toml::table* t = top.table("sensors")) {
@@ -147,6 +142,18 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     r.reject_unknown();
   }
   top.reject_unknown();
+}
+
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_text_file(path), path); }
+
+Scenario parse_scenario(const std::string& text, const std::string& path) {
+  const toml::table root = parse_toml_text(text, path);
+  Scenario s = paper_scenario();
+  s.source = path;
+  s.name = std::filesystem::path(path).stem().string();
+  ProblemList problems(path);
+  std::string network_file;
+  read_scenario_keys(root, s, problems, network_file);
   // Validation works on the Scenario, which has no lines: they are added from the file, for the keys it sets
   // (a problem with a default or an option has no line in it).
   const std::map<std::string, int> lines = key_lines(root);

@@ -53,8 +53,16 @@ const toml::node* TomlReader::find(const char* key) {
   return table_.get(key);
 }
 
+namespace {
+// A node made in memory (an override) has no line: rethrow_with_lines adds the override's own.
+std::string line_note(const toml::node& node) {
+  const auto line = node.source().begin.line;
+  return line > 0 ? fmt::format(" (line {})", line) : std::string();
+}
+}  // namespace
+
 void TomlReader::bad(const char* k, const toml::node& node, const std::string& allowed) {
-  problems_.add(key(k), show(node), allowed + fmt::format(" (line {})", node.source().begin.line));
+  problems_.add(key(k), show(node), allowed + line_note(node));
 }
 
 void TomlReader::read(const char* k, double& out) {
@@ -117,8 +125,7 @@ void TomlReader::reject_unknown() {
   for (const auto& [k, node] : table_) {
     const std::string name(k.str());
     if (!known_.count(name))
-      problems_.add(key(name.c_str()), show(node),
-                    fmt::format("unknown key (line {})", node.source().begin.line));
+      problems_.add(key(name.c_str()), show(node), "unknown key" + line_note(node));
   }
 }
 
