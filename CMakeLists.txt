@@ -65,7 +65,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIGMERGY_SANITIZE AND NOT STIGME
 endif()
 
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES})
+# The experiment `stigmergy reproduce` runs, compiled in from its file so that the two never differ.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/experiments/paper.toml PAPER_EXPERIMENT_TOML)
+configure_file(src/experiment/paper_experiment.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_experiment.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/experiments/paper.toml)
+add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_experiment.cpp)
 target_include_directories(stigmergy_core PUBLIC include PRIVATE src)
 target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO
   PRIVATE tomlplusplus::tomlplusplus)

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "experiment/reproduce_journal.hpp"
+#include "experiment/sweep_journal.hpp"
 #include "stigmergy/reproduce.hpp"
 
 namespace stigmergy {
@@ -52,7 +52,7 @@ struct BadInput {
 #define RESUME \
   "reproduce", "--resume", "--runs", "3", "--seed", "5", "--max-minutes", "20", "--no-figures", "--out", "{dir}/res"
 #define HEADER                                                                                            \
-  R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})" \
+  R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})" \
   "\n"
 
 const std::vector<BadInput>& cases() {
@@ -317,20 +317,28 @@ const std::vector<BadInput>& cases() {
       {"ResumeAnotherScenario",
        nullptr,
        {RESUME},
-       {"--resume = {dir}/res/.journal.jsonl: was made with another scenario, runs, seed or cap (fingerprint "
-        "0123456789abcdef, runs 3, seed 5, max-minutes 20; now {fingerprint}, 3, 5, 20): run without --resume to start "
-        "again"},
+       {"--resume = {dir}/res/.journal.jsonl: was made with another experiment, scenario, replicates, seed or cap "
+        "(\"paper\": fingerprint 0123456789abcdef, 6 points x 3 replicates, seed 5, max-minutes 20; now \"paper\": "
+        "{fingerprint}, 6 x 3, 5, 20): run without --resume to start again"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":1,"fingerprint":"0123456789abcdef","runs":3,"seed":5,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"0123456789abcdef","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeAnotherSeed",
        nullptr,
        {RESUME},
-       {"--resume = {dir}/res/.journal.jsonl: was made with another scenario, runs, seed or cap (fingerprint "
-        "{fingerprint}, runs 3, seed 6, max-minutes 20; now {fingerprint}, 3, 5, 20): run without --resume to start "
-        "again"},
+       {"--resume = {dir}/res/.journal.jsonl: was made with another experiment, scenario, replicates, seed or cap "
+        "(\"paper\": fingerprint {fingerprint}, 6 points x 3 replicates, seed 6, max-minutes 20; now \"paper\": "
+        "{fingerprint}, 6 x 3, 5, 20): run without --resume to start again"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":6,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":6,"max_minutes":20})"
+       "\n"},
+      {"ResumeAnOlderJournal",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 1 is not a journal line (a journal of an older stigmergy, before the sweep "
+        "engine); delete the file or run without --resume"},
+       Setup::kJournal,
+       R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeAnotherJournalVersion",
        nullptr,
@@ -338,7 +346,7 @@ const std::vector<BadInput>& cases() {
        {"{dir}/res/.journal.jsonl: line 1 is not a journal line (another journal version); delete the file or run "
         "without --resume"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":2,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":2,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeCorruptMiddleLine",
        nullptr,
@@ -348,15 +356,15 @@ const std::vector<BadInput>& cases() {
         "without --resume"},
        Setup::kJournal,
        HEADER "not a journal line\n"
-              R"({"controller":"random"})"
+              R"({"point":0})"
               "\n"},
       {"ResumeCorruptWholeLastLine",
        nullptr,
        {RESUME},
-       {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.out_of_range.403] key 'robots' not "
-        "found); delete the file or run without --resume"},
+       {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.out_of_range.403] key 'replicate' "
+        "not found); delete the file or run without --resume"},
        Setup::kJournal,
-       HEADER R"({"controller":"random"})"
+       HEADER R"({"point":0})"
               "\n"},
       {"ResumeUnequalRecords",
        nullptr,
@@ -364,7 +372,7 @@ const std::vector<BadInput>& cases() {
        {"{dir}/res/.journal.jsonl: line 2 is not a journal line (the per-minute records are empty or of unequal "
         "length); delete the file or run without --resume"},
        Setup::kJournal,
-       HEADER R"({"controller":"random","robots":1,"run":0,"seed":1,"minutes_to_single_cluster":null,"pickups":0,)"
+       HEADER R"({"point":0,"replicate":0,"seed":1,"minutes_to_single_cluster":null,"pickups":0,)"
               R"("drops":0,"wall_contacts":0,"robot_contacts":0,"steps":0,"wall_s":0,"clusters":[49,40],"largest":[1]})"
               "\n"},
       {"ResumeJournalIsADirectory",
@@ -412,11 +420,13 @@ std::map<std::string, std::string> tree(const fs::path& root) {
 }
 
 std::string paper_fingerprint() {
-  Scenario base = paper_scenario();
-  base.controller = std::string(kReproduceControllers[0]);
-  base.seed = 5;
-  base.measure.max_minutes = 20;
-  return journal_header_for(base, 3).fingerprint;
+  ReproduceOptions o;
+  o.base = paper_scenario();
+  o.base.controller = std::string(kReproduceControllers[0]);
+  o.base.seed = 5;
+  o.base.measure.max_minutes = 20;
+  o.runs = 3;
+  return experiment_fingerprint(reproduce_experiment(o));
 }
 
 class BadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {

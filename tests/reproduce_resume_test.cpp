@@ -117,7 +117,7 @@ TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
   {
     // As if killed in the middle of a line.
     std::ofstream torn(journal, std::ios::app | std::ios::binary);
-    torn << R"({"controller":"random","robots":1,"run":2,"se)";
+    torn << R"({"point":0,"replicate":2,"se)";
   }
 
   // 2. Resume, and stop it cleanly with SIGINT after a few more runs: exit 130, whole lines only.
@@ -140,12 +140,11 @@ TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
   std::istringstream lines(read_text(journal));
   std::string line;
   std::getline(lines, line);  // header
-  std::set<std::tuple<std::string, int, int>> seen;
+  std::set<std::pair<int, int>> seen;
   int runs = 0;
   while (std::getline(lines, line)) {
     const nlohmann::json j = nlohmann::json::parse(line);
-    EXPECT_TRUE(seen.insert({j.at("controller").get<std::string>(), j.at("robots").get<int>(), j.at("run").get<int>()})
-                    .second) << "duplicate: " << line;
+    EXPECT_TRUE(seen.insert({j.at("point").get<int>(), j.at("replicate").get<int>()}).second) << "duplicate: " << line;
     ++runs;
   }
   EXPECT_EQ(runs + 1, total_lines);
@@ -156,12 +155,11 @@ int journalled_runs(const fs::path& journal) {
   std::istringstream lines(read_text(journal));
   std::string line;
   std::getline(lines, line);
-  EXPECT_NE(line.find("stigmergy_reproduce_journal"), std::string::npos) << line;
-  std::set<std::tuple<std::string, int, int>> seen;
+  EXPECT_NE(line.find("stigmergy_sweep_journal"), std::string::npos) << line;
+  std::set<std::pair<int, int>> seen;
   while (std::getline(lines, line)) {
     const nlohmann::json j = nlohmann::json::parse(line);
-    EXPECT_TRUE(seen.insert({j.at("controller").get<std::string>(), j.at("robots").get<int>(), j.at("run").get<int>()})
-                    .second) << "duplicate: " << line;
+    EXPECT_TRUE(seen.insert({j.at("point").get<int>(), j.at("replicate").get<int>()}).second) << "duplicate: " << line;
   }
   return static_cast<int>(seen.size());
 }

@@ -19,6 +19,7 @@ Action add_run_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_reproduce_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
+Action add_sweep_command(CLI::App& app);
 
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.
 struct ScenarioOptions {

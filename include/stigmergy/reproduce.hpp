@@ -1,7 +1,7 @@
 // Reproducing the paper's comparison (Tsankova et al. 2005, section 4; SPEC 7): every controller with one and
-// two robots, many seeded runs each, spread over worker threads, journalled so that an interrupted sweep
-// resumes, then summarised by survival statistics (runs at the cap are right-censored) and tested against the
-// paper's four claims.
+// two robots, many seeded runs each, then summarised by survival statistics (runs at the cap are
+// right-censored) and tested against the paper's four claims. It is the experiment file
+// data/experiments/paper.toml run by the sweep engine (stigmergy/sweep.hpp), with reproduce's options.
 #pragma once
 
 #include <array>
@@ -14,17 +14,16 @@
 
 #include "stigmergy/invariants.hpp"
 #include "stigmergy/scenario.hpp"
+#include "stigmergy/sweep.hpp"
 
 namespace stigmergy {
 
-// The design, fixed by the paper: three controllers x {1, 2} robots. A controller not registered (yet) is
-// skipped, and the claims that need it are reported as not run.
+// The design, fixed by the paper: three controllers x {1, 2} robots (data/experiments/paper.toml).
 inline constexpr std::array<std::string_view, 3> kReproduceControllers{"random", "rules", "immune"};
 inline constexpr std::array<int, 2> kReproduceRobots{1, 2};
-// Runs per setting by default: `stigmergy reproduce` in about two minutes on two idle cores. Measured with
-// every run at the 1,440-minute cap (the model as of this writing): one run of each of the six settings costs
-// 7.3 s of CPU, so 30 runs take 30 x 7.3 / 2 = 110 s. Runs that reach one cluster early cost less.
-inline constexpr int kReproduceDefaultRuns = 50;
+// Runs per setting by default, the replicates of data/experiments/paper.toml: `make run` in about a minute of
+// simulation on two idle cores (README).
+inline constexpr int kReproduceDefaultRuns = 100;
 inline constexpr const char* kReproduceJournal = ".journal.jsonl";
 
 struct ReproduceSetting {
@@ -40,12 +39,7 @@ std::vector<ReproduceSetting> reproduce_design();
 // --seed <this>` repeats the run.
 std::uint64_t reproduce_seed(std::uint64_t base_seed, std::string_view controller, int robots, int run);
 
-struct ReproduceProgress {
-  int total_runs = 0;    // in the settings that run
-  int done_runs = 0;     // journalled, including those resumed
-  int resumed_runs = 0;  // found in the journal at the start
-  double elapsed_s = 0.0;
-};
+using ReproduceProgress = SweepProgress;
 
 struct ReproduceOptions {
   Scenario base;  // validated; its seed is the base seed and measure.max_minutes the cap
@@ -59,23 +53,16 @@ struct ReproduceOptions {
   const std::atomic<bool>* stop = nullptr;
   double progress_period_s = 0.25;
   std::function<void(const ReproduceProgress&)> on_progress;  // called from the calling thread
-  std::function<void(const std::string&)> on_note;             // skipped controllers, resumed runs
+  std::function<void(const std::string&)> on_note;             // resumed runs
   // Called once every run is done, with the directory where the result files are staged (the journal linked
   // in): what it writes there (the figures, report.html) is moved into out_dir with them.
   std::function<void(const std::string& dir)> on_files;
 };
 
-struct ReproduceOutcome {
-  bool complete = false;  // every run done and the result files written
-  int total_runs = 0;
-  int resumed_runs = 0;
-  int computed_runs = 0;  // finished in this call
-  std::vector<std::string> missing_controllers;
-  double wall_s = 0.0;        // of the sweep in this call
-  double simulation_s = 0.0;      // wall time inside run_experiment, summed over workers (abandoned included)
-  double simulation_cpu_s = 0.0;  // the same in thread CPU time: lower when other processes share the cores
-  int jobs = 1;
-};
+using ReproduceOutcome = SweepOutcome;
+
+// The experiment reproduce runs: data/experiments/paper.toml over options.base, with options.runs replicates.
+Experiment reproduce_experiment(const ReproduceOptions& options);
 
 // Runs the sweep into options.out_dir: the journal while it runs, then runs.csv, curves.csv, summary.csv,
 // comparisons.csv, summary.json and claims.md, each written atomically. Bad options, or a journal that does

@@ -32,12 +32,7 @@ constexpr int kClaim4SmallMinute = 6, kClaim4FewMinute = 11, kClaim4OneMinute = 
 constexpr int kSmallMinClusters = 8, kSmallMaxLargest = 10;
 constexpr int kFewMinClusters = 2, kFewMaxClusters = 6, kFewMinLargest = 12;
 
-// Numbers in the CSV files: six significant digits, "inf" for an open bound, empty for none.
-std::string num(double x) {
-  if (std::isnan(x)) return "";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return fmt::format("{:.6g}", x);
-}
+std::string num(double x) { return result_number(x); }
 std::string num(std::optional<double> x) { return x ? num(*x) : ""; }
 
 // The same rounding in JSON, so the two files agree; null for none or an open bound.
@@ -139,6 +134,22 @@ std::string runs_csv(const std::vector<SettingRuns>& settings) {
   return out;
 }
 
+// The figures' thin lines: the paper's Figs. 6 and 7 show four experiments per setting.
+constexpr int kSampleRuns = 4;
+
+std::string sample_runs_csv(const std::vector<SettingRuns>& settings) {
+  std::string out = "controller,robots,run,minute,clusters,largest_cluster\n";
+  for (const SettingRuns& s : settings)
+    for (std::size_t k = 0; k < s.runs.size() && k < kSampleRuns; ++k) {
+      const ReproduceRun& r = s.runs[k];
+      for (std::size_t m = 0; m < r.clusters.size(); ++m)
+        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", r.controller, r.robots, r.run, m,
+                       r.clusters[m], r.largest[m]);
+      out += "\n";  // gnuplot breaks the line between runs
+    }
+  return out;
+}
+
 std::string curves_csv(const std::vector<SettingRuns>& settings) {
   std::string out =
       "controller,robots,minute,running,clusters_mean,clusters_median,clusters_p10,clusters_p90,"
@@ -229,6 +240,12 @@ class Report {
     make_claims();
   }
 
+  std::vector<ClaimResult> claims() const {
+    std::vector<ClaimResult> out;
+    for (const ClaimRow& c : claims_) out.push_back({c.id, c.claim, c.setting, c.figure, c.ci, c.test, verdict_text(c)});
+    return out;
+  }
+
   ReproduceFiles files() const {
     ReproduceFiles f;
     f.runs_csv = runs_csv(settings_);
@@ -237,6 +254,7 @@ class Report {
     f.comparisons_csv = comparisons_csv();
     f.summary_json = summary_json().dump(2) + "\n";
     f.claims_md = claims_md();
+    f.sample_runs_csv = sample_runs_csv(settings_);
     return f;
   }
 
@@ -516,6 +534,16 @@ How the verdicts are made:
 };
 
 }  // namespace
+
+std::string result_number(double x) {
+  if (std::isnan(x)) return "";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  return fmt::format("{:.6g}", x);
+}
+
+std::vector<ClaimResult> paper_claims(const Scenario& base, int runs, const std::vector<SettingRuns>& settings) {
+  return Report(base, runs, settings).claims();
+}
 
 std::uint64_t fnv1a(std::string_view text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

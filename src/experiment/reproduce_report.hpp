@@ -38,6 +38,7 @@ struct SettingRuns {
 
 struct ReproduceFiles {
   std::string runs_csv, curves_csv, summary_csv, comparisons_csv, summary_json, claims_md;
+  std::string sample_runs_csv;  // the first few runs of each setting, minute by minute, for the figures' thin lines
 };
 
 // FNV-1a, 64 bits (Fowler, Noll and Vo): a stable hash of names and of the scenario for seeds and fingerprints.
@@ -50,6 +51,15 @@ nlohmann::ordered_json design_scenario_json(const Scenario& base, bool with_sour
 
 // `settings` in reproduce_design() order.
 ReproduceFiles make_reproduce_files(const Scenario& base, int runs, const std::vector<SettingRuns>& settings);
+
+// The paper's claims (SPEC 7) judged on `settings`, one row per claim and setting, as claims.md lists them.
+struct ClaimResult {
+  std::string id, claim, setting, figure, ci, test, verdict;
+};
+std::vector<ClaimResult> paper_claims(const Scenario& base, int runs, const std::vector<SettingRuns>& settings);
+
+// Numbers in the result files: six significant digits, "inf" for an open bound, empty for none (NaN).
+std::string result_number(double x);
 
 // The verdict of a claim that a ratio exceeds `value` (brief: holds when the CI lies above, does not hold
 // when it lies below, inconclusive otherwise).

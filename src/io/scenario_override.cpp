@@ -10,7 +10,9 @@
 #include <fmt/format.h>
 
 #include "io/scenario_reader.hpp"
+#include "stigmergy/outputs.hpp"
 #include "stigmergy/scenario.hpp"
+#include "stigmergy/sweep.hpp"
 
 namespace stigmergy {
 
@@ -81,6 +83,40 @@ KeyValue parse_key_value(const std::string& text) {
   } catch (const toml::parse_error&) {
   }
   return text;
+}
+
+KeyValue scenario_value(const Scenario& s, const std::string& key) {
+  if (key == "controller") return s.controller;
+  if (key == "network") return s.network.source;
+  if (key == "motion.gains") {
+    const TrackingGains g = s.motion.gains;
+    if (g.k_x == 10.0 && g.k_y == 64.0 && g.k_theta == 16.0) return std::string("classic");
+    return std::string(g.k_x == 10.0 && g.k_y == 400.0 && g.k_theta == 40.0 ? "critical" : "custom");
+  }
+  nlohmann::ordered_json j;
+  std::string path = key;
+  if (key.rfind(kNetworkPrefix, 0) == 0) {
+    path = key.substr(std::char_traits<char>::length(kNetworkPrefix));
+    if (path == kNaturalDeathScale) return 1.0;
+    j = to_json(s.network);
+  } else {
+    j = to_json(s);
+  }
+  const nlohmann::ordered_json* node = &j;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t dot = path.find('.', begin);
+    const std::string part = path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
+    if (!node->is_object() || !node->contains(part)) return std::string();
+    node = &(*node)[part];
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  if (node->is_boolean()) return node->get<bool>();
+  if (node->is_number_integer()) return node->get<std::int64_t>();
+  if (node->is_number_float()) return node->get<double>();
+  if (node->is_string()) return node->get<std::string>();
+  return std::string();
 }
 
 Scenario override_scenario(const Scenario& base, const std::vector<KeyOverride>& overrides,

@@ -16,7 +16,6 @@
 
 #include <fmt/format.h>
 
-#include "experiment/reproduce_journal.hpp"
 #include "render/csv.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
@@ -30,7 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kGnuplotPackage = "gnuplot-nox";
-constexpr int kSampleRuns = 4;  // thin lines per setting: the paper's Figs. 6 and 7 show four experiments
 constexpr const char* kSampleRunsCsv = "sample_runs.csv";
 // One colour per robot count (1, 2, ...), as the paper's figures pair one and two robots.
 constexpr const char* kRobotColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
@@ -190,35 +188,8 @@ void write_run_figures(const std::string& dir) {
 
 namespace {
 
-// sample_runs.csv from the sweep's journal: the first few runs of each setting, minute by minute, one block
-// per run (gnuplot breaks a line at a blank line). Returns false when there is no journal to read.
-bool write_sample_runs(const fs::path& d) {
-  const fs::path journal = d / kReproduceJournal;
-  if (!fs::exists(journal)) return fs::exists(d / kSampleRunsCsv);
-  JournalContents contents;
-  try {
-    contents = read_journal(journal.string());
-  } catch (const InputError&) {
-    return fs::exists(d / kSampleRunsCsv);  // a damaged journal costs only the thin lines
-  }
-  std::vector<const ReproduceRun*> runs;
-  for (const ReproduceRun& r : contents.runs) runs.push_back(&r);
-  std::sort(runs.begin(), runs.end(), [](const ReproduceRun* a, const ReproduceRun* b) {
-    return std::tie(a->controller, a->robots, a->run) < std::tie(b->controller, b->robots, b->run);
-  });
-  std::string out = "controller,robots,run,minute,clusters,largest_cluster\n";
-  std::map<std::pair<std::string, int>, int> taken;
-  for (const ReproduceRun* r : runs) {
-    if (taken[{r->controller, r->robots}]++ >= kSampleRuns) continue;
-    for (std::size_t m = 0; m < r->clusters.size(); ++m)
-      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", r->controller, r->robots, r->run, m,
-                     r->clusters[m], r->largest[m]);
-    out += "\n";
-  }
-  if (runs.empty()) return false;
-  write_file_atomic((d / kSampleRunsCsv).string(), out);
-  return true;
-}
+// sample_runs.csv (the first few runs of each setting, written with the sweep's result files): the thin lines.
+bool has_sample_runs(const fs::path& d) { return fs::exists(d / kSampleRunsCsv); }
 
 struct Measure {
   std::string file;    // clusters, largest
@@ -255,7 +226,7 @@ void write_reproduce_figures(const std::string& dir) {
     return rank(a) < rank(b);
   });
   if (controllers.empty()) throw InputError(Problem{curves.path, "", "", "holds no rows to draw"});
-  const bool samples = write_sample_runs(d);
+  const bool samples = has_sample_runs(d);
 
   const std::vector<Measure> measures{
       {"clusters", "clusters", "clusters", "Number of clusters", "number of clusters", "right top"},
@@ -272,7 +243,7 @@ void write_reproduce_figures(const std::string& dir) {
         "# A value of one setting, NaN for the other rows (gnuplot leaves NaN points out).\n"
         "setting(c, r, v) = (strcol(\"controller\") eq c && column(\"robots\") == r) ? v : NaN\n",
         m.file, m.title,
-        samples ? fmt::format("; thin lines: the first {} runs of each setting, from {}", kSampleRuns, kSampleRunsCsv)
+        samples ? fmt::format("; thin lines: the first runs of each setting, from {}", kSampleRunsCsv)
                 : "",
         kCommonStyle);
     gp += terminal_loop_head(m.file, std::max(560, 400 * panels), 470);
@@ -281,6 +252,14 @@ void write_reproduce_figures(const std::string& dir) {
                                             runs_per_setting > 0 ? fmt::format("{} runs per setting", runs_per_setting)
                                                                  : std::string("the runs"))));
     gp += fmt::format("  set ylabel {}\n  set key {}\n  set xrange [0:*]\n", gp_string(m.ylabel), m.key);
+    // At most five labelled minutes per panel, on a round step, so that the labels never run into each other
+    // (at the 1,440-minute cap the default step of 200 crowded them into "800100012001400").
+    gp += "  stats \"curves.csv\" using \"minute\" nooutput\n"
+          "  xstep = 0\n"
+          "  do for [step in \"1 2 5 10 15 30 60 120 180 240 360 480 720 1440 2880 5760\"] {\n"
+          "    if (xstep == 0 && STATS_max / real(step) <= 4) { xstep = int(step) }\n"
+          "  }\n"
+          "  if (xstep > 0) { set xtics xstep } else { set xtics autofreq }\n";
     // One y scale for every panel, so that the controllers compare at a glance; from the data, so that the
     // script stays right for a new curves.csv.
     gp += fmt::format("  stats \"curves.csv\" using \"{}_p90\" nooutput\n  ymax = STATS_max\n", m.prefix);

@@ -1,6 +1,7 @@
-// The journal of a reproduce sweep: one JSON line per finished run, written and fsync'd before the run counts
-// as done, after a header line whose fingerprint ties it to the scenario, runs, seed and cap. A run killed at
-// any moment leaves at worst a torn last line, which reading discards.
+// The journal of a sweep: one JSON line per finished run, written and fsync'd before the run counts as done,
+// after a header line whose fingerprint ties it to the experiment (every point's scenario, the seeds, the
+// replicates and the cap). A run killed at any moment leaves at worst a torn last line, which reading
+// discards.
 #pragma once
 
 #include <cstdint>
@@ -9,26 +10,40 @@
 #include <string>
 #include <vector>
 
-#include "experiment/reproduce_report.hpp"
+#include "stigmergy/world.hpp"
 
 namespace stigmergy {
 
+// One finished run of a sweep, as the journal keeps it: all that the reports need, and each minute's record.
+struct SweepRun {
+  int point = 0;
+  int replicate = 0;
+  std::uint64_t seed = 0;
+  std::optional<int> minutes_to_single_cluster;  // empty: censored at the cap
+  std::vector<int> clusters;  // at minute 0, 1, 2, ... (one record a minute, SPEC 6)
+  std::vector<int> largest;
+  Counters counters;
+  std::int64_t steps = 0;
+  double wall_s = 0.0;  // journalled for timing reports; never written to the result files
+  double cpu_s = 0.0;   // thread CPU time of the run, likewise
+};
+
 struct JournalHeader {
-  std::string fingerprint;  // 16 hex digits
-  int runs = 0;
+  std::string experiment;   // its name, for people
+  std::string fingerprint;  // 16 hex digits of every point's scenario, the seeds, replicates and cap
+  int points = 0;
+  int replicates = 0;
   std::uint64_t seed = 0;
   int max_minutes = 0;
   bool operator==(const JournalHeader&) const = default;
 };
 
-JournalHeader journal_header_for(const Scenario& base, int runs);
-
 std::string journal_header_line(const JournalHeader& header);
-std::string journal_run_line(const ReproduceRun& run);
+std::string journal_run_line(const SweepRun& run);
 
 struct JournalContents {
   std::optional<JournalHeader> header;  // empty: no complete header line (a fresh start)
-  std::vector<ReproduceRun> runs;
+  std::vector<SweepRun> runs;
   std::uint64_t valid_bytes = 0;  // up to the end of the last good line; the rest is torn
   bool torn_tail = false;
 };

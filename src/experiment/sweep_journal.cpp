@@ -1,4 +1,4 @@
-#include "experiment/reproduce_journal.hpp"
+#include "experiment/sweep_journal.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -21,13 +21,12 @@ namespace stigmergy {
 namespace {
 
 constexpr int kJournalVersion = 1;
-constexpr const char* kJournalTag = "stigmergy_reproduce_journal";
+constexpr const char* kJournalTag = "stigmergy_sweep_journal";
 
-ReproduceRun parse_run(const nlohmann::json& j) {
-  ReproduceRun r;
-  r.controller = j.at("controller").get<std::string>();
-  r.robots = j.at("robots").get<int>();
-  r.run = j.at("run").get<int>();
+SweepRun parse_run(const nlohmann::json& j) {
+  SweepRun r;
+  r.point = j.at("point").get<int>();
+  r.replicate = j.at("replicate").get<int>();
   r.seed = j.at("seed").get<std::uint64_t>();
   if (!j.at("minutes_to_single_cluster").is_null()) r.minutes_to_single_cluster = j.at("minutes_to_single_cluster").get<int>();
   r.clusters = j.at("clusters").get<std::vector<int>>();
@@ -45,9 +44,11 @@ ReproduceRun parse_run(const nlohmann::json& j) {
 }
 
 JournalHeader parse_header(const nlohmann::json& j) {
+  if (j.contains("stigmergy_reproduce_journal"))
+    throw std::runtime_error("a journal of an older stigmergy, before the sweep engine");
   if (j.at(kJournalTag).get<int>() != kJournalVersion) throw std::runtime_error("another journal version");
-  return {j.at("fingerprint").get<std::string>(), j.at("runs").get<int>(), j.at("seed").get<std::uint64_t>(),
-          j.at("max_minutes").get<int>()};
+  return {j.at("experiment").get<std::string>(), j.at("fingerprint").get<std::string>(), j.at("points").get<int>(),
+          j.at("replicates").get<int>(),       j.at("seed").get<std::uint64_t>(),       j.at("max_minutes").get<int>()};
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -56,27 +57,22 @@ JournalHeader parse_header(const nlohmann::json& j) {
 
 }  // namespace
 
-JournalHeader journal_header_for(const Scenario& base, int runs) {
-  // The effective scenario without file names, so that the same scenario given by another path matches.
-  const std::string text = design_scenario_json(base, false).dump();
-  return {fmt::format("{:016x}", fnv1a(text)), runs, base.seed, base.measure.max_minutes};
-}
-
 std::string journal_header_line(const JournalHeader& h) {
   nlohmann::ordered_json j;
   j[kJournalTag] = kJournalVersion;
+  j["experiment"] = h.experiment;
   j["fingerprint"] = h.fingerprint;
-  j["runs"] = h.runs;
+  j["points"] = h.points;
+  j["replicates"] = h.replicates;
   j["seed"] = h.seed;
   j["max_minutes"] = h.max_minutes;
   return j.dump() + "\n";
 }
 
-std::string journal_run_line(const ReproduceRun& r) {
+std::string journal_run_line(const SweepRun& r) {
   nlohmann::ordered_json j;
-  j["controller"] = r.controller;
-  j["robots"] = r.robots;
-  j["run"] = r.run;
+  j["point"] = r.point;
+  j["replicate"] = r.replicate;
   j["seed"] = r.seed;
   j["minutes_to_single_cluster"] =
       r.minutes_to_single_cluster ? nlohmann::ordered_json(*r.minutes_to_single_cluster) : nullptr;

@@ -1,0 +1,85 @@
+// stigmergy sweep: an experiment file of one's own (a design over any scenario keys, seeded replicates), with
+// the guarantees of reproduce: byte-identical files for any --jobs, a journal and --resume, staged outputs,
+// a progress bar and clean stops.
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "stigmergy/error.hpp"
+#include "stigmergy/render.hpp"
+#include "stigmergy/sweep.hpp"
+#include "sweep_progress.hpp"
+
+namespace stigmergy::cli {
+
+namespace {
+
+constexpr int kMaxReplicates = 100000;
+
+struct SweepArgs {
+  std::string file;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string out_dir;
+  bool resume = false;
+  std::optional<int> replicates;
+  std::optional<int> max_minutes;
+  bool figures = true;
+  bool check_invariants = kInvariantsByDefault;
+};
+
+int sweep_command(const SweepArgs& args) {
+  Experiment e = load_experiment(args.file);  // all input checked before anything is written
+  if (args.replicates) {
+    if (*args.replicates < 1 || *args.replicates > kMaxReplicates)
+      throw InputError(Problem{"--replicates", "", fmt::format("{}", *args.replicates),
+                               fmt::format("must be in [1, {}]", kMaxReplicates)});
+    e.replicates = *args.replicates;
+  }
+  if (args.max_minutes) {
+    if (*args.max_minutes < 1)
+      throw InputError(Problem{"--max-minutes", "", fmt::format("{}", *args.max_minutes), "must be at least 1"});
+    e.scenario.measure.max_minutes = *args.max_minutes;
+  }
+  if (args.figures) require_gnuplot();
+  SweepOptions s;
+  s.experiment = std::move(e);
+  s.jobs = args.jobs;
+  s.out_dir = args.out_dir.empty() ? (std::filesystem::path("results") / s.experiment.name).string() : args.out_dir;
+  s.resume = args.resume;
+  s.check_invariants = args.check_invariants;
+  if (args.figures) s.on_files = [](const std::string& dir) { plot_output_dir(dir, PlotOptions{}); };
+  return run_sweep_with_progress(std::move(s), "sweep");
+}
+
+}  // namespace
+
+Action add_sweep_command(CLI::App& app) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Run an experiment file (data/experiments/*.toml): a grid, one-at-a-time or Morris design over any scenario "
+      "keys, seeded replicates; writes design.csv, runs.csv, points.csv (and effects.csv, claims.csv), figures "
+      "and report.html");
+  cmd->add_option("FILE", args->file, "The experiment file (TOML)")->required()->type_name("FILE");
+  cmd->add_option("--jobs", args->jobs, "Worker threads (default: the number of cores); results do not depend on it")
+      ->type_name("J");
+  cmd->add_option("--out", args->out_dir, "Output directory (default results/NAME, NAME the experiment's)")
+      ->type_name("DIR");
+  cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
+  cmd->add_option("--replicates", args->replicates, "Seeded runs per design point (overrides the file)")
+      ->type_name("N");
+  cmd->add_option("--max-minutes", args->max_minutes,
+                  "Cap on simulated minutes (overrides the file); a run reaching it is right-censored")
+      ->type_name("M");
+  cmd->add_flag("--check-invariants,!--no-check-invariants", args->check_invariants,
+                "Check the world after every step of every run (default: on in Debug builds)");
+  cmd->add_flag("!--no-figures", args->figures,
+                "Skip the figures and report.html (which need gnuplot); redraw them later with stigmergy plot DIR");
+  return [args] { return sweep_command(*args); };
+}
+
+}  // namespace stigmergy::cli

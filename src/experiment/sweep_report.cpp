@@ -1,0 +1,250 @@
+// design.csv, runs.csv, points.csv, effects.csv (Morris) and claims.csv of a sweep.
+#include "experiment/sweep_report.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "experiment/morris.hpp"
+#include "stigmergy/statistics.hpp"
+
+namespace stigmergy {
+
+namespace {
+
+// Efron and Tibshirani (1993) advise 1000 or more resamples for a percentile interval's 2.5% points.
+constexpr int kEffectsResamples = 2000;
+constexpr std::uint64_t kEffectsStream = 0xeffec7;  // apart from every simulation stream
+
+std::string num(double x) { return result_number(x); }
+std::string num(std::optional<double> x) { return x ? num(*x) : ""; }
+
+std::string factor_header(const Experiment& e) {
+  std::string out;
+  for (const Factor& f : e.factors) out += "," + csv_field(f.key);
+  return out;
+}
+
+std::string factor_values(const DesignPoint& p) {
+  std::string out;
+  for (const KeyValue& v : p.values) out += "," + csv_field(to_string(v));
+  return out;
+}
+
+// The summary of one point's runs: the minutes to one cluster, right-censored at the cap (SPEC 6).
+struct PointStats {
+  int runs = 0, completed = 0;
+  std::optional<double> median;
+  Interval median_ci;
+  RestrictedMean rmst;
+  double final_clusters_mean = 0.0;
+};
+
+PointStats point_stats(const std::vector<SweepRun>& runs, int cap) {
+  PointStats st;
+  std::vector<Observation> obs;
+  double clusters = 0.0;
+  for (const SweepRun& r : runs) {
+    const bool done = r.minutes_to_single_cluster.has_value();
+    obs.push_back({done ? static_cast<double>(*r.minutes_to_single_cluster) : static_cast<double>(r.clusters.size() - 1),
+                   done});
+    st.completed += done ? 1 : 0;
+    clusters += r.clusters.back();
+  }
+  st.runs = static_cast<int>(runs.size());
+  const KaplanMeier km = kaplan_meier(obs);
+  st.median = km_median(km);
+  st.median_ci = km_median_ci(km);
+  st.rmst = restricted_mean(km, cap);
+  st.final_clusters_mean = runs.empty() ? 0.0 : clusters / static_cast<double>(runs.size());
+  return st;
+}
+
+// The metrics of Morris's screening, per design point (issue 10: the restricted mean and the share completed
+// at least; the mean final clusters tells apart settings where no run completes).
+struct Metric {
+  const char* name;
+  double (*of)(const PointStats&);
+};
+constexpr Metric kMetrics[] = {
+    {"rmst_minutes", [](const PointStats& s) { return s.rmst.mean; }},
+    {"share_completed", [](const PointStats& s) { return s.runs ? static_cast<double>(s.completed) / s.runs : 0.0; }},
+    {"final_clusters", [](const PointStats& s) { return s.final_clusters_mean; }},
+};
+
+std::string design_csv(const Experiment& e, const Design& d) {
+  std::string out = "point";
+  if (e.design == DesignKind::kOneAtATime) out += ",varied";
+  if (e.design == DesignKind::kMorris) out += ",stratum,trajectory,varied";
+  out += factor_header(e) + "\n";
+  for (const DesignPoint& p : d.points) {
+    out += fmt::format("{}", p.index);
+    if (e.design == DesignKind::kOneAtATime) out += "," + (p.varied < 0 ? std::string("base") : csv_field(e.factors[p.varied].key));
+    if (e.design == DesignKind::kMorris)
+      out += fmt::format(",{},{},{}", p.stratum, p.trajectory,
+                         p.varied < 0 ? std::string("start") : csv_field(e.factors[p.varied].key));
+    out += factor_values(p) + "\n";
+  }
+  return out;
+}
+
+std::string runs_csv(const Experiment& e, const Design& d, const SweepRuns& runs) {
+  std::string out = "point,replicate,seed" + factor_header(e) +
+                    ",minutes_to_single_cluster,completed,minutes_recorded,final_clusters,final_largest_cluster,"
+                    "pickups,drops,contacts\n";
+  for (const DesignPoint& p : d.points)
+    for (const SweepRun& r : runs[p.index])
+      fmt::format_to(std::back_inserter(out), "{},{},{}{},{},{},{},{},{},{},{},{}\n", p.index, r.replicate, r.seed,
+                     factor_values(p),
+                     r.minutes_to_single_cluster ? fmt::format("{}", *r.minutes_to_single_cluster) : "",
+                     r.minutes_to_single_cluster ? 1 : 0, r.clusters.size() - 1, r.clusters.back(), r.largest.back(),
+                     r.counters.pickups, r.counters.drops, r.counters.wall_contacts + r.counters.robot_contacts);
+  return out;
+}
+
+std::string points_csv(const Experiment& e, const Design& d, const std::vector<PointStats>& stats) {
+  std::string out = "point" + factor_header(e) +
+                    ",runs,completed,share_completed,median_minutes,median_ci_low,median_ci_high,rmst_minutes,"
+                    "rmst_ci_low,rmst_ci_high,rmst_tau_minutes,final_clusters_mean\n";
+  for (const DesignPoint& p : d.points) {
+    const PointStats& s = stats[p.index];
+    fmt::format_to(std::back_inserter(out), "{}{},{},{},{},{},{},{},{},{},{},{},{}\n", p.index, factor_values(p),
+                   s.runs, s.completed, num(s.runs ? static_cast<double>(s.completed) / s.runs : 0.0), num(s.median),
+                   num(s.median_ci.low), num(s.median_ci.high), num(s.rmst.mean), num(s.rmst.ci_low),
+                   num(s.rmst.ci_high), num(s.rmst.tau), num(s.final_clusters_mean));
+  }
+  return out;
+}
+
+std::string effects_csv(const Experiment& e, const Design& d, const std::vector<PointStats>& stats) {
+  std::string out;
+  for (const Factor& f : e.factors)
+    if (f.cross) out += csv_field(f.key) + ",";
+  out += "factor,metric,r,mu,mu_star,sigma,mu_star_lo,mu_star_hi\n";
+  // Points of one stratum, in order: trajectory by trajectory, each step after its start.
+  std::map<int, std::vector<const DesignPoint*>> strata;
+  for (const DesignPoint& p : d.points) strata[p.stratum].push_back(&p);
+  for (const auto& [stratum, points] : strata) {
+    std::string prefix;
+    for (std::size_t k = 0; k < e.factors.size(); ++k)
+      if (e.factors[k].cross) prefix += csv_field(to_string(points.front()->values[k])) + ",";
+    for (std::size_t k = 0; k < e.factors.size(); ++k) {
+      if (e.factors[k].cross) continue;
+      for (std::size_t m = 0; m < std::size(kMetrics); ++m) {
+        // EE = (y(x + delta e_k) - y(x)) / delta on the unit grid: one per trajectory, at the step that moves k.
+        std::vector<double> effects;
+        for (std::size_t i = 1; i < points.size(); ++i) {
+          const DesignPoint& now = *points[i];
+          const DesignPoint& before = *points[i - 1];
+          if (now.varied != static_cast<int>(k) || now.trajectory != before.trajectory) continue;
+          const double step = now.unit[k] - before.unit[k];
+          effects.push_back((kMetrics[m].of(stats[now.index]) - kMetrics[m].of(stats[before.index])) / step);
+        }
+        Rng rng(mix_seed(mix_seed(e.scenario.seed, kEffectsStream, static_cast<std::uint64_t>(stratum)), k, m));
+        const ElementaryEffects ee = elementary_effects(effects, kEffectsResamples, rng);
+        fmt::format_to(std::back_inserter(out), "{}{},{},{},{},{},{},{},{}\n", prefix, csv_field(e.factors[k].key),
+                       kMetrics[m].name, ee.r, num(ee.mu), num(ee.mu_star), num(ee.sigma), num(ee.mu_star_lo),
+                       num(ee.mu_star_hi));
+      }
+    }
+  }
+  return out;
+}
+
+int factor_index(const Experiment& e, const std::string& key) {
+  for (std::size_t k = 0; k < e.factors.size(); ++k)
+    if (e.factors[k].key == key) return static_cast<int>(k);
+  return -1;
+}
+
+std::string claims_csv(const Experiment& e, const Design& d, const SweepRuns& runs) {
+  const int c = factor_index(e, "controller"), r = factor_index(e, "robots.count");
+  std::vector<int> others;
+  for (int k = 0; k < static_cast<int>(e.factors.size()); ++k)
+    if (k != c && k != r) others.push_back(k);
+  std::string out = "group";
+  for (int k : others) out += "," + csv_field(e.factors[k].key);
+  out += ",claim,setting,verdict,figure,ci\n";
+  // Groups in the order of their first point: the combinations of the other factors.
+  std::vector<std::vector<int>> groups;
+  std::map<std::vector<std::string>, std::size_t> group_of;
+  for (const DesignPoint& p : d.points) {
+    std::vector<std::string> key;
+    for (int k : others) key.push_back(to_string(p.values[k]));
+    const auto [it, fresh] = group_of.emplace(key, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(p.index);
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const DesignPoint& first = d.points[groups[g].front()];
+    std::string values;
+    for (int k : others) values += "," + csv_field(to_string(first.values[k]));
+    const std::vector<SettingRuns> settings = reproduce_settings(e, d, runs, groups[g]);
+    for (const ClaimResult& claim : paper_claims(e.scenario, e.replicates, settings))
+      fmt::format_to(std::back_inserter(out), "{}{},{},{},{},{},{}\n", g, values, claim.id, csv_field(claim.setting),
+                     csv_field(claim.verdict), csv_field(claim.figure), csv_field(claim.ci));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::vector<SettingRuns> reproduce_settings(const Experiment& e, const Design& d, const SweepRuns& runs,
+                                            const std::vector<int>& points) {
+  const int c = factor_index(e, "controller"), r = factor_index(e, "robots.count");
+  std::vector<SettingRuns> settings;
+  for (const ReproduceSetting& setting : reproduce_design()) {
+    SettingRuns s;
+    s.setting = setting;
+    for (int index : points) {
+      const DesignPoint& p = d.points[index];
+      const std::string controller = c >= 0 ? to_string(p.values[c]) : e.scenario.controller;
+      const int robots = r >= 0 ? static_cast<int>(std::get<std::int64_t>(p.values[r])) : e.scenario.robots.count;
+      if (controller != setting.controller || robots != setting.robots) continue;
+      s.ran = true;
+      for (const SweepRun& run : runs[index]) {
+        ReproduceRun out;
+        out.controller = controller;
+        out.robots = robots;
+        out.run = run.replicate;
+        out.seed = run.seed;
+        out.minutes_to_single_cluster = run.minutes_to_single_cluster;
+        out.clusters = run.clusters;
+        out.largest = run.largest;
+        out.counters = run.counters;
+        out.steps = run.steps;
+        out.wall_s = run.wall_s;
+        out.cpu_s = run.cpu_s;
+        s.runs.push_back(std::move(out));
+      }
+      break;
+    }
+    settings.push_back(std::move(s));
+  }
+  return settings;
+}
+
+SweepFiles make_sweep_files(const Experiment& e, const Design& d, const SweepRuns& runs) {
+  std::vector<PointStats> stats;
+  for (const DesignPoint& p : d.points) stats.push_back(point_stats(runs[p.index], e.scenario.measure.max_minutes));
+  SweepFiles f;
+  f.design_csv = design_csv(e, d);
+  f.runs_csv = runs_csv(e, d, runs);
+  f.points_csv = points_csv(e, d, stats);
+  if (e.design == DesignKind::kMorris) f.effects_csv = effects_csv(e, d, stats);
+  if (e.claims) f.claims_csv = claims_csv(e, d, runs);
+  return f;
+}
+
+}  // namespace stigmergy

@@ -1,0 +1,56 @@
+// The runner of a sweep: it takes the runs still to do and hands each finished one to the engine, in whatever
+// order they finish. Worker threads are one runner; MPI ranks and shards sit behind the same interface. A run's
+// result depends on its scenario and seed alone, never on which worker ran it or when.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "experiment/sweep_journal.hpp"
+#include "stigmergy/scenario.hpp"
+
+namespace stigmergy {
+
+struct RunTask {
+  int point = 0;
+  int replicate = 0;
+};
+
+struct RunnerContext {
+  const std::vector<Scenario>* scenarios = nullptr;           // by point
+  const std::vector<std::vector<std::uint64_t>>* seeds = nullptr;  // [point][replicate]
+  bool check_invariants = false;
+  const std::atomic<bool>* stop = nullptr;  // asked to stop: abandon the current runs, take no new one
+  // A finished run; called from any worker thread, never twice for one task. It journals the run (and may
+  // throw, e.g. on a full disk, which stops the sweep).
+  std::function<void(SweepRun&&)> on_done;
+  // Called now and then from the thread that called run(), for the progress line.
+  std::function<void()> tick;
+  double tick_period_s = 0.25;
+};
+
+struct RunnerStats {
+  double simulation_s = 0.0;      // wall time inside run_experiment, summed over workers
+  double simulation_cpu_s = 0.0;  // the same in CPU time
+  int workers = 1;
+};
+
+class SweepRunner {
+ public:
+  virtual ~SweepRunner() = default;
+  // Runs `tasks` (until done, stopped, or a failure, which it rethrows in the calling thread).
+  virtual RunnerStats run(const std::vector<RunTask>& tasks, const RunnerContext& context) = 0;
+};
+
+// `jobs` worker threads taking the next task as they finish the last.
+std::unique_ptr<SweepRunner> thread_runner(int jobs);
+
+// One run of a sweep: exactly `stigmergy run` with this scenario and seed (run 0 of the seed's streams).
+// Returns false, leaving `out` unset, when `stopping` turned true at a minute record and the run was abandoned.
+bool execute_run(const Scenario& scenario, std::uint64_t seed, int point, int replicate, bool check_invariants,
+                 const std::function<bool()>& stopping, SweepRun& out);
+
+}  // namespace stigmergy
