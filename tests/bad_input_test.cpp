@@ -385,8 +385,8 @@ const std::vector<BadInput>& cases() {
       {"PlotNotAnOutputDirectory",
        nullptr,
        {"plot", "{dir}"},
-       {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json) or of `stigmergy reproduce` "
-        "(curves.csv)"}},
+       {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json), of `stigmergy reproduce` "
+        "(curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"}},
   };
   return rows;
 }

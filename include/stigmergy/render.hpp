@@ -108,10 +108,17 @@ void write_run_figures(const std::string& dir);
 // setting when the sweep's journal is there (written to sample_runs.csv for the script to read).
 void write_reproduce_figures(const std::string& dir);
 
+// A sweep directory (design.csv, points.csv): response-KEY.{gp,png,svg} for each factor of a grid or
+// one-at-a-time design (median minutes to one cluster and the restricted mean against the value, one line per
+// combination of the other categorical factors), morris.{gp,png,svg} (mu* against sigma per metric), and
+// claims-map.{gp,png,svg} when the sweep judged the paper's claims.
+void write_sweep_figures(const std::string& dir);
+
 // ---- Output directories ----
 
-enum class OutputKind { kRun, kReproduce, kUnknown };
-OutputKind output_kind(const std::string& dir);  // minutes.csv + run.json: a run; curves.csv: a reproduce
+enum class OutputKind { kRun, kReproduce, kSweep, kUnknown };
+// minutes.csv + run.json: a run; curves.csv: a reproduce; design.csv + points.csv: a sweep.
+OutputKind output_kind(const std::string& dir);
 
 // The scenario of a run directory, from its run.json (the fields a picture needs; the rest defaults).
 Scenario recorded_scenario(const std::string& dir);

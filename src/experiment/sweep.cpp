@@ -4,6 +4,11 @@
 #include "stigmergy/sweep.hpp"
 
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <utility>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -73,6 +78,71 @@ std::string fingerprint(const Experiment& e, const Design& d, const std::vector<
   }
   return fmt::format("{:016x}", fnv1a(j.dump()));
 }
+
+// Group commit: workers hand their finished runs' lines to one journal thread, which writes and fsyncs all
+// that are waiting at once. A worker never waits for the disk, so a sweep of short runs spends its workers'
+// time simulating; a run counts as done (progress, resume) once its line is durable.
+class JournalPump {
+ public:
+  explicit JournalPump(JournalWriter& writer) : writer_(writer), thread_([this] { pump(); }) {}
+  ~JournalPump() { close(); }
+  JournalPump(const JournalPump&) = delete;
+  JournalPump& operator=(const JournalPump&) = delete;
+
+  void push(std::string line) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      pending_ += line;
+      ++pending_lines_;
+    }
+    wake_.notify_one();
+  }
+  // Writes what is left and stops the thread; rethrows the failure of a write, if any.
+  void close() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      closing_ = true;
+    }
+    wake_.notify_one();
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+  int durable_lines() const { return durable_.load(); }
+  const std::atomic<bool>& failed() const { return failed_; }
+
+ private:
+  void pump() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return closing_ || pending_lines_ > 0; });
+      if (pending_lines_ == 0 && closing_) return;
+      std::string lines = std::exchange(pending_, std::string());
+      const int count = std::exchange(pending_lines_, 0);
+      lock.unlock();
+      if (!failed_.load()) {
+        try {
+          writer_.append(lines);  // one write and one fsync for every line waiting
+          durable_.fetch_add(count);
+        } catch (...) {
+          error_ = std::current_exception();
+          failed_.store(true);  // stops the workers; nothing follows a failed append (JournalWriter)
+        }
+      }
+      lock.lock();
+    }
+  }
+
+  JournalWriter& writer_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::string pending_;
+  int pending_lines_ = 0;
+  bool closing_ = false;
+  std::atomic<int> durable_{0};
+  std::atomic<bool> failed_{false};
+  std::exception_ptr error_;
+  std::thread thread_;  // last: it starts once the rest is built
+};
 
 }  // namespace
 
@@ -151,30 +221,44 @@ SweepOutcome sweep(const SweepOptions& o) {
     for (int p = 0; p < points; ++p)
       if (!done[p][r]) tasks.push_back({p, r});
 
-  std::atomic<int> finished{0};
   const Clock::time_point start = Clock::now();
+  JournalPump pump(journal);
   RunnerContext ctx;
   ctx.scenarios = &scenarios;
   ctx.seeds = &seeds;
   ctx.check_invariants = o.check_invariants;
   ctx.stop = o.stop;
+  ctx.abort = &pump.failed();
   ctx.tick_period_s = o.progress_period_s;
   ctx.on_done = [&](SweepRun&& r) {
-    journal.append(journal_run_line(r));
+    std::string line = journal_run_line(r);
     runs[r.point][r.replicate] = std::move(r);  // its own slot: no other thread touches it
-    finished.fetch_add(1);
+    pump.push(std::move(line));
   };
   ctx.tick = [&] {
     if (o.on_progress)
-      o.on_progress({outcome.total_runs, outcome.resumed_runs + finished.load(), outcome.resumed_runs,
+      o.on_progress({outcome.total_runs, outcome.resumed_runs + pump.durable_lines(), outcome.resumed_runs,
                      seconds_since(start)});
   };
   const std::unique_ptr<SweepRunner> runner = thread_runner(o.jobs);
-  const RunnerStats stats = runner->run(tasks, ctx);
+  RunnerStats stats;
+  try {
+    stats = runner->run(tasks, ctx);
+  } catch (...) {
+    try {
+      pump.close();  // keep what finished; a journal failure of its own is secondary to the runner's
+    } catch (...) {
+    }
+    throw;
+  }
+  pump.close();  // every finished run durable, or the journal's failure (a full disk) thrown
   outcome.wall_s = seconds_since(start);
   outcome.simulation_s = stats.simulation_s;
   outcome.simulation_cpu_s = stats.simulation_cpu_s;
-  outcome.computed_runs = finished.load();
+  outcome.computed_runs = pump.durable_lines();
+  if (o.on_progress)
+    o.on_progress({outcome.total_runs, outcome.resumed_runs + outcome.computed_runs, outcome.resumed_runs,
+                   outcome.wall_s});
   outcome.complete = outcome.resumed_runs + outcome.computed_runs == outcome.total_runs;
   if (!outcome.complete) return outcome;
 
@@ -200,6 +284,7 @@ SweepOutcome sweep(const SweepOptions& o) {
     write("runs.csv", files.runs_csv);
     write("points.csv", files.points_csv);
     if (!files.effects_csv.empty()) write("effects.csv", files.effects_csv);
+    if (!files.response_csv.empty()) write("response.csv", files.response_csv);
     if (!files.claims_csv.empty()) write("claims.csv", files.claims_csv);
   }
   if (o.on_files) {

@@ -41,11 +41,12 @@ struct PointStats {
   double final_clusters_mean = 0.0;
 };
 
-PointStats point_stats(const std::vector<SweepRun>& runs, int cap) {
+PointStats point_stats(const std::vector<const SweepRun*>& runs, int cap) {
   PointStats st;
   std::vector<Observation> obs;
   double clusters = 0.0;
-  for (const SweepRun& r : runs) {
+  for (const SweepRun* run : runs) {
+    const SweepRun& r = *run;
     const bool done = r.minutes_to_single_cluster.has_value();
     obs.push_back({done ? static_cast<double>(*r.minutes_to_single_cluster) : static_cast<double>(r.clusters.size() - 1),
                    done});
@@ -59,6 +60,12 @@ PointStats point_stats(const std::vector<SweepRun>& runs, int cap) {
   st.rmst = restricted_mean(km, cap);
   st.final_clusters_mean = runs.empty() ? 0.0 : clusters / static_cast<double>(runs.size());
   return st;
+}
+
+PointStats point_stats(const std::vector<SweepRun>& runs, int cap) {
+  std::vector<const SweepRun*> all;
+  for (const SweepRun& r : runs) all.push_back(&r);
+  return point_stats(all, cap);
 }
 
 // The metrics of Morris's screening, per design point (issue 10: the restricted mean and the share completed
@@ -138,7 +145,8 @@ std::string effects_csv(const Experiment& e, const Design& d, const std::vector<
           const DesignPoint& now = *points[i];
           const DesignPoint& before = *points[i - 1];
           if (now.varied != static_cast<int>(k) || now.trajectory != before.trajectory) continue;
-          const double step = now.unit[k] - before.unit[k];
+          // Morris's step, exactly +-delta, so that equal differences give equal effects to the bit.
+          const double step = now.unit[k] > before.unit[k] ? d.morris_delta : -d.morris_delta;
           effects.push_back((kMetrics[m].of(stats[now.index]) - kMetrics[m].of(stats[before.index])) / step);
         }
         Rng rng(mix_seed(mix_seed(e.scenario.seed, kEffectsStream, static_cast<std::uint64_t>(stratum)), k, m));
@@ -148,6 +156,69 @@ std::string effects_csv(const Experiment& e, const Design& d, const std::vector<
                        num(ee.mu_star_hi));
       }
     }
+  }
+  return out;
+}
+
+bool is_numeric(const KeyValue& v) {
+  return std::holds_alternative<double>(v) || std::holds_alternative<std::int64_t>(v);
+}
+double numeric(const KeyValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  return static_cast<double>(std::get<std::int64_t>(v));
+}
+
+// The response to each factor, for the figures: the runs at each of its values pooled into one survival
+// summary. Grid: one line per combination of the other categorical factors, the other numeric factors
+// pooled (a main effect); one-at-a-time: the factor's points and the base point. Categorical values are
+// placed at x = 0, 1, 2, ... in their listed order.
+std::string response_csv(const Experiment& e, const Design& d, const SweepRuns& runs) {
+  const int cap = e.scenario.measure.max_minutes;
+  std::string out =
+      "factor,value,x,group,runs,completed,share_completed,median_minutes,median_ci_low,median_ci_high,"
+      "rmst_minutes,rmst_ci_low,rmst_ci_high\n";
+  const int n = static_cast<int>(e.factors.size());
+  for (int f = 0; f < n; ++f) {
+    // The values of factor f in the order to draw them.
+    std::vector<KeyValue> values = e.factors[f].values;
+    if (e.design == DesignKind::kOneAtATime) {
+      const KeyValue base = d.points.front().values[f];
+      if (std::find(values.begin(), values.end(), base) == values.end()) values.push_back(base);
+    }
+    const bool numeric_factor = std::all_of(values.begin(), values.end(), is_numeric);
+    if (numeric_factor)
+      std::stable_sort(values.begin(), values.end(),
+                       [](const KeyValue& a, const KeyValue& b) { return numeric(a) < numeric(b); });
+    // Groups: the combination of the other categorical factors (grid), or the single line (one-at-a-time).
+    std::vector<std::string> group_names;
+    std::map<std::string, std::vector<std::vector<const SweepRun*>>> pooled;  // group -> per value -> runs
+    for (const DesignPoint& p : d.points) {
+      if (e.design == DesignKind::kOneAtATime && p.varied != f && p.varied != -1) continue;
+      std::string group;
+      if (e.design == DesignKind::kGrid) {
+        for (int k = 0; k < n; ++k) {
+          if (k == f || is_numeric(p.values[k])) continue;
+          group += (group.empty() ? "" : ", ") + e.factors[k].key + " = " + to_string(p.values[k]);
+        }
+      }
+      if (group.empty()) group = e.design == DesignKind::kOneAtATime ? "others at the scenario's values" : "all";
+      auto [it, fresh] = pooled.try_emplace(group, values.size());
+      if (fresh) group_names.push_back(group);
+      const std::size_t v = std::find(values.begin(), values.end(), p.values[f]) - values.begin();
+      for (const SweepRun& r : runs[p.index]) it->second[v].push_back(&r);
+    }
+    for (const std::string& group : group_names)
+      for (std::size_t v = 0; v < values.size(); ++v) {
+        const std::vector<const SweepRun*>& at = pooled[group][v];
+        if (at.empty()) continue;
+        const PointStats st = point_stats(at, cap);
+        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(e.factors[f].key),
+                       csv_field(to_string(values[v])), numeric_factor ? num(numeric(values[v])) : fmt::format("{}", v),
+                       csv_field(group), st.runs, st.completed,
+                       num(st.runs ? static_cast<double>(st.completed) / st.runs : 0.0), num(st.median),
+                       num(st.median_ci.low), num(st.median_ci.high), num(st.rmst.mean), num(st.rmst.ci_low),
+                       num(st.rmst.ci_high));
+      }
   }
   return out;
 }
@@ -243,6 +314,7 @@ SweepFiles make_sweep_files(const Experiment& e, const Design& d, const SweepRun
   f.runs_csv = runs_csv(e, d, runs);
   f.points_csv = points_csv(e, d, stats);
   if (e.design == DesignKind::kMorris) f.effects_csv = effects_csv(e, d, stats);
+  else f.response_csv = response_csv(e, d, runs);
   if (e.claims) f.claims_csv = claims_csv(e, d, runs);
   return f;
 }

@@ -18,6 +18,7 @@ struct SweepFiles {
   std::string design_csv;   // one row per design point
   std::string runs_csv;     // one row per run
   std::string points_csv;   // per point: survival statistics of the minutes to one cluster
+  std::string response_csv; // grid and one-at-a-time: the response to each factor, for the figures
   std::string effects_csv;  // Morris only: mu, mu*, sigma and mu*'s interval per factor and metric
   std::string claims_csv;   // claims = true only: the paper's claims at every combination of the other factors
 };

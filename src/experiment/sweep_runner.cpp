@@ -41,7 +41,9 @@ class ThreadRunner final : public SweepRunner {
     std::exception_ptr error;
     RunnerStats stats;
     int active = 0;
-    auto stopping = [&] { return failed.load() || (ctx.stop && ctx.stop->load()); };
+    auto stopping = [&] {
+      return failed.load() || (ctx.stop && ctx.stop->load()) || (ctx.abort && ctx.abort->load());
+    };
 
     auto worker = [&] {
       double simulation_s = 0.0, simulation_cpu_s = 0.0;

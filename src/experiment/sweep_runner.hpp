@@ -23,9 +23,10 @@ struct RunnerContext {
   const std::vector<Scenario>* scenarios = nullptr;           // by point
   const std::vector<std::vector<std::uint64_t>>* seeds = nullptr;  // [point][replicate]
   bool check_invariants = false;
-  const std::atomic<bool>* stop = nullptr;  // asked to stop: abandon the current runs, take no new one
-  // A finished run; called from any worker thread, never twice for one task. It journals the run (and may
-  // throw, e.g. on a full disk, which stops the sweep).
+  const std::atomic<bool>* stop = nullptr;   // asked to stop: abandon the current runs, take no new one
+  const std::atomic<bool>* abort = nullptr;  // the journal failed: stop likewise
+  // A finished run; called from any worker thread, never twice for one task. It hands the run to the journal
+  // (and may throw, which stops the sweep).
   std::function<void(SweepRun&&)> on_done;
   // Called now and then from the thread that called run(), for the progress line.
   std::function<void()> tick;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <cstdlib>
 #include <set>
 
 #include <fmt/format.h>
@@ -53,12 +54,14 @@ void check_value(const Experiment& e, const std::string& key, const KeyValue& va
   }
 }
 
-// A range's level k of n on the unit grid, mapped to [from, to] (exactly the ends at k = 0 and k = n - 1).
+// A range's point at `unit` in [0, 1], mapped to [from, to] (exactly the ends at 0 and 1) and rounded to 12
+// significant digits, so that the levels are the decimals a person would write (0.07, not
+// 0.06999999999999999) and design.csv shows the values the runs used.
 double range_value(const Factor& f, double unit) {
   if (unit <= 0.0) return f.from;
   if (unit >= 1.0) return f.to;
-  if (f.scale == FactorScale::kLog) return f.from * std::pow(f.to / f.from, unit);
-  return f.from + (f.to - f.from) * unit;
+  const double x = f.scale == FactorScale::kLog ? f.from * std::pow(f.to / f.from, unit) : f.from + (f.to - f.from) * unit;
+  return std::strtod(fmt::format("{:.12g}", x).c_str(), nullptr);
 }
 
 void read_range(const toml::table& range, const std::string& key, Factor& f, ProblemList& problems) {

@@ -1,4 +1,4 @@
-// Reading back the CSV files that stigmergy writes (plain fields, no quoting needed), for figures and reports.
+// Reading back the CSV files that stigmergy writes (quoted fields as RFC 4180), for figures and reports.
 #pragma once
 
 #include <string>

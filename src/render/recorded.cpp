@@ -31,6 +31,7 @@ OutputKind output_kind(const std::string& dir) {
   const fs::path d(dir);
   if (fs::exists(d / "minutes.csv") && fs::exists(d / "run.json")) return OutputKind::kRun;
   if (fs::exists(d / "curves.csv")) return OutputKind::kReproduce;
+  if (fs::exists(d / "design.csv") && fs::exists(d / "points.csv")) return OutputKind::kSweep;
   return OutputKind::kUnknown;
 }
 
@@ -168,9 +169,16 @@ std::vector<std::string> plot_output_dir(const std::string& dir, const PlotOptio
   const OutputKind kind = output_kind(dir);
   if (kind == OutputKind::kUnknown)
     throw InputError(Problem{"DIR", "", dir,
-                             "an output directory of `stigmergy run --out` (minutes.csv, run.json) or of "
-                             "`stigmergy reproduce` (curves.csv)"});
+                             "an output directory of `stigmergy run --out` (minutes.csv, run.json), of "
+                             "`stigmergy reproduce` (curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"});
   require_gnuplot();  // before anything is redrawn, so that a missing gnuplot changes nothing
+  if (kind == OutputKind::kSweep) {
+    if (!options.snapshot_minutes.empty())
+      notes.push_back("--snapshots ignored: a sweep directory records no arena states");
+    write_sweep_figures(dir);
+    write_report(dir);
+    return notes;
+  }
   if (kind == OutputKind::kReproduce) {
     if (!options.snapshot_minutes.empty())
       notes.push_back("--snapshots ignored: a reproduce directory records no arena states");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -418,6 +419,62 @@ std::string reproduce_report(const fs::path& dir) {
               body);
 }
 
+// The experiment's name and design, from the journal's header when it is there.
+std::string sweep_title(const fs::path& dir) {
+  const fs::path journal = dir / ".journal.jsonl";
+  if (fs::exists(journal)) {
+    std::ifstream in(journal);
+    std::string line;
+    if (std::getline(in, line)) {
+      try {
+        const nlohmann::json h = nlohmann::json::parse(line);
+        return fmt::format("stigmergy sweep: {}", h.value("experiment", std::string("an experiment")));
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return "stigmergy sweep";
+}
+
+std::string sweep_report(const fs::path& dir) {
+  std::string body;
+  const Csv design = read_csv((dir / "design.csv").string());
+  const Csv points = read_csv((dir / "points.csv").string());
+  const std::string lead = fmt::format(
+      "{} design points; per point the Kaplan-Meier median minutes to one cluster with its 95% interval, the "
+      "restricted mean to the cap and the share of runs completed (points.csv; every run in runs.csv).",
+      design.rows.size());
+  std::string figures;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("response-", 0) == 0 && e.path().extension() == ".gp") {
+      const std::string stem = e.path().stem().string();
+      figures += figure(dir, stem,
+                        fmt::format("The response to {}: (a) median minutes to one cluster with its 95% interval, (b) "
+                                    "the restricted mean. Redraw: <code>gnuplot {}.gp</code>.",
+                                    escape(stem.substr(9)), escape(stem)));
+    }
+  }
+  if (!figures.empty()) body += "<h2>Responses</h2>\n" + figures;
+  if (fs::exists(dir / "effects.csv")) {
+    body += "<h2>Morris screening</h2>\n";
+    body += figure(dir, "morris",
+                   "mu* (the mean absolute elementary effect, in the metric's units per unit of the factor's range) "
+                   "against sigma (their spread). Redraw: <code>gnuplot morris.gp</code>.");
+    body += csv_table(read_csv((dir / "effects.csv").string()));
+  }
+  if (fs::exists(dir / "claims.csv")) {
+    body += "<h2>The paper's claims across the design</h2>\n";
+    body += figure(dir, "claims-map",
+                   "Each claim's verdict at each combination of the other factors (the group column of claims.csv): "
+                   "green holds, grey inconclusive, red does not hold. Redraw: <code>gnuplot claims-map.gp</code>.");
+    body += "<details><summary>claims.csv</summary>\n" + csv_table(read_csv((dir / "claims.csv").string())) +
+            "</details>\n";
+  }
+  body += "<h2>Points</h2>\n<details open><summary>points.csv</summary>\n" + csv_table(points) + "</details>\n";
+  return page(sweep_title(dir), lead, body);
+}
+
 }  // namespace
 
 void write_report(const std::string& dir) {
@@ -430,10 +487,13 @@ void write_report(const std::string& dir) {
     case OutputKind::kReproduce:
       html = reproduce_report(d);
       break;
+    case OutputKind::kSweep:
+      html = sweep_report(d);
+      break;
     case OutputKind::kUnknown:
       throw InputError(Problem{"DIR", "", dir,
-                               "an output directory of `stigmergy run --out` (minutes.csv, run.json) or of "
-                               "`stigmergy reproduce` (curves.csv)"});
+                               "an output directory of `stigmergy run --out` (minutes.csv, run.json), of "
+                               "`stigmergy reproduce` (curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"});
   }
   write_file_atomic((d / "report.html").string(), html);
 }
