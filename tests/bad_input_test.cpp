@@ -34,6 +34,7 @@ enum class Setup {
   kJournal,              // {dir}/res/.journal.jsonl holds the row's `journal` text
   kJournalIsADirectory,  // {dir}/res/.journal.jsonl is a directory
   kReadOnlyDir,          // {dir}/ro exists with mode 0555 (the program runs unprivileged when the test is root)
+  kExperiment,           // `body` is an experiment file at {file}, which `args` names (no --scenario)
 };
 
 // In `body`, `args`, `lines` and `journal`, {file} stands for the scenario file's path, {dir} for the scratch
@@ -47,6 +48,9 @@ struct BadInput {
   Setup setup = Setup::kNone;
   const char* journal = nullptr;
 };
+
+// The experiment rows: `stigmergy sweep {file}` into {dir}/res.
+#define SWEEP "sweep", "{file}", "--no-figures", "--out", "{dir}/res"
 
 // The journal rows resume this sweep.
 #define RESUME \
@@ -380,6 +384,145 @@ const std::vector<BadInput>& cases() {
        {RESUME},
        {"{dir}/res/.journal.jsonl: is not a regular file; delete it or run without --resume"},
        Setup::kJournalIsADirectory},
+      // Experiment files (stigmergy sweep): every problem names the file, the key and the line.
+      {"ExperimentMissingFile", nullptr, {"sweep", "{dir}/none.toml", "--out", "{dir}/res"}, {"{dir}/none.toml: no such file"}},
+      {"ExperimentSyntaxError",
+       "design = \n",
+       {SWEEP},
+       {"{file}:1:10: TOML syntax error: Error while parsing key-value pair: expected value, saw '\\n'"},
+       Setup::kExperiment},
+      {"ExperimentUnknownKey", "desing = \"grid\"\n", {SWEEP}, {"{file}: desing = \"grid\": unknown key (line 1)"}, Setup::kExperiment},
+      {"ExperimentUnknownDesign",
+       "design = \"latin\"\n",
+       {SWEEP},
+       {"{file}: design = \"latin\": one of grid, one-at-a-time, morris (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentZeroReplicates",
+       "replicates = 0\n",
+       {SWEEP},
+       {"{file}: replicates = 0: must be an integer in [1, 100000] (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentFactorWithoutKey",
+       "[[factor]]\nvalues = [1]\n",
+       {SWEEP},
+       {"{file}: factor[1].key = missing: each factor names a scenario key (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentUnknownFactorKey",
+       "[[factor]]\nkey = \"robots.sped_mps\"\nvalues = [0.05]\n",
+       {SWEEP},
+       {"{file}: robots.sped_mps = 0.05: unknown key (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentValueOutOfRange",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [0.05,\n  -1]\n",
+       {SWEEP},
+       {"{file}: robots.speed_mps = -1: must be a finite number in (0, 100] (line 4)"},
+       Setup::kExperiment},
+      {"ExperimentNaNValue",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [nan]\n",
+       {SWEEP},
+       {"{file}: robots.speed_mps = nan: must be a finite number in (0, 100] (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentEmptyValues",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = []\n",
+       {SWEEP},
+       {"{file}: factor[1].values = []: must list at least one value (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentValuesAndRange",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [0.05]\nrange = { from = 0.03, to = 0.09, levels = 3 }\n",
+       {SWEEP},
+       {"{file}: factor[1] = values and range: give one of them (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentRangeWithoutLevels",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09 }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = no levels: a range needs levels (how many values from `from` to `to`) (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentRangeOfAString",
+       "[[factor]]\nkey = \"controller\"\nrange = { from = 1, to = 2, levels = 2 }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = a range: controller is not a number: list its values (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentWholeNumbersCollapse",
+       "[[factor]]\nkey = \"robots.count\"\nrange = { from = 1, to = 2, levels = 5 }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = from 1 to 2, 5 levels: robots.count takes whole numbers: the levels must round to "
+        "different values (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentMorrisOneLevel",
+       "design = \"morris\"\n[morris]\ntrajectories = 4\nlevels = 1\n[[factor]]\nkey = \"robots.speed_mps\"\n"
+       "range = { from = 0.03, to = 0.09 }\n",
+       {SWEEP},
+       {"{file}: morris.levels = 1: must be an even integer in [2, 10000] (Morris 1991: the step p / (2 (p - 1)) lies "
+        "on the grid only for even p) (line 4)"},
+       Setup::kExperiment},
+      {"ExperimentMorrisNonNumericFactor",
+       "design = \"morris\"\n[morris]\ntrajectories = 4\nlevels = 4\n[[factor]]\nkey = \"controller\"\n"
+       "values = [\"rules\", \"immune\"]\n",
+       {SWEEP},
+       {"{file}: factor[1] = controller: a Morris design screens numeric ranges: give range = { from, to }, or cross = "
+        "true to repeat the screening at each value (line 5)"},
+       Setup::kExperiment},
+      {"ExperimentMorrisWithoutItsTable",
+       "design = \"morris\"\n[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09 }\n",
+       {SWEEP},
+       {"{file}: morris = missing: design = \"morris\" needs a [morris] table with trajectories and levels"},
+       Setup::kExperiment},
+      {"ExperimentMorrisTableInAGrid",
+       "[morris]\ntrajectories = 4\nlevels = 4\n",
+       {SWEEP},
+       {"{file}: morris = a table: only for design = \"morris\" (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentDuplicateFactor",
+       "[[factor]]\nkey = \"robots.count\"\nvalues = [1]\n[[factor]]\nkey = \"robots.count\"\nvalues = [2]\n",
+       {SWEEP},
+       {"{file}: factor[2].key = \"robots.count\": is already a factor (line 5)"},
+       Setup::kExperiment},
+      {"ExperimentSeedAsAFactor",
+       "[[factor]]\nkey = \"seed\"\nvalues = [1, 2]\n",
+       {SWEEP},
+       {"{file}: factor[1].key = \"seed\": the replicates set the seeds; vary `replicates` or the top-level seed (line 2)"},
+       Setup::kExperiment},
+      {"ExperimentMissingScenario",
+       "scenario = \"none.toml\"\n",
+       {SWEEP},
+       {"{file}: scenario = \"none.toml\": {dir}/none.toml: no such file (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentLogScaleFromZero",
+       "[[factor]]\nkey = \"behaviour.backup_s\"\nrange = { from = 0, to = 2, levels = 3, scale = \"log\" }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = from 0 to 2: a log scale needs from and to above 0 (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentClaimsWithoutTheirFactors",
+       "claims = true\n[[factor]]\nkey = \"controller\"\nvalues = [\"rules\"]\n",
+       {SWEEP},
+       {"{file}: claims = true: the paper's claims compare controllers and robot counts: add the factors controller and "
+        "robots.count (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentValueBreaksAnotherKey",
+       "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.2]\n",
+       {SWEEP},
+       {"{file}: pucks.count = 49: more pucks than fit on a grid in a 0.2 x 0.9 m arena with radius 0.015 m (at most "
+        "145) (with arena.width_m = 0.2, line 3)"},
+       Setup::kExperiment},
+      {"ExperimentCombinationThatCannotRun",
+       "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.3, 0.9]\n[[factor]]\nkey = \"robots.count\"\nvalues = [2, 40]\n",
+       {SWEEP},
+       {"{file}: robots.count = 40: more robots than fit at random (their discs may cover at most 40% of the arena) "
+        "(line 6) (design point 1: arena.width_m = 0.3, robots.count = 40)"},
+       Setup::kExperiment},
+      {"ExperimentTooManyRuns",
+       "replicates = 100000\n[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09, levels = 200 }\n",
+       {SWEEP},
+       {"{file}: replicates = 100000 x 200 design points: at most 10000000 runs in one experiment"},
+       Setup::kExperiment},
+      {"SweepZeroReplicates", "", {SWEEP, "--replicates", "0"}, {"--replicates = 0: must be in [1, 100000]"}, Setup::kExperiment},
+      {"SweepZeroMaxMinutes", "", {SWEEP, "--max-minutes", "0"}, {"--max-minutes = 0: must be at least 1"}, Setup::kExperiment},
+      {"SweepUnknownOption",
+       "",
+       {SWEEP, "--bogus"},
+       {"The following argument was not expected: --bogus (see stigmergy --help)"},
+       Setup::kExperiment},
+      {"SweepZeroJobs", "", {SWEEP, "--jobs", "0"}, {"--jobs = 0: must be in [1, 1024]"}, Setup::kExperiment},
       // plot.
       {"PlotMissingDirectory", nullptr, {"plot", "{dir}/none"}, {"DIR = {dir}/none: no such directory"}},
       {"PlotNotAnOutputDirectory",
@@ -447,6 +590,7 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
   std::string prefix;
   switch (row.setup) {
     case Setup::kNone:
+    case Setup::kExperiment:
       break;
     case Setup::kJournal:
       fs::create_directories(scratch_ / "res");
@@ -474,7 +618,7 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
   for (const std::string& a : row.args) args.push_back(substitute(a, values));
   if (row.body) {
     write_file(file, row.body);
-    args.insert(args.begin() + (args.empty() ? 0 : 1), {"--scenario", file});
+    if (row.setup != Setup::kExperiment) args.insert(args.begin() + (args.empty() ? 0 : 1), {"--scenario", file});
   }
   const bool is_run = !args.empty() && args[0] == "run";
   if (is_run && std::find(args.begin(), args.end(), "--out") == args.end()) {

@@ -22,6 +22,18 @@ CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::p
 std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& content);
 
+// The lines of a file (its '\n's).
+int count_lines(const std::filesystem::path& path);
+
+// Starts the binary with `args`, stdout and stderr to files; returns its pid (for tests that signal it).
+int spawn(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err);
+
+// The exit status of a spawned child, or 128 + the signal that killed it (the shell's convention).
+int wait_for(int pid);
+
+// Waits until `file` holds at least `lines` lines, or the child has ended; false if it ended first.
+bool wait_for_lines(const std::filesystem::path& file, int lines, int pid);
+
 // A fresh scratch directory per test (CTest runs tests in parallel processes), removed afterwards.
 class CliTest : public ::testing::Test {
  protected:

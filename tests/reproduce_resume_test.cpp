@@ -36,49 +36,10 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-int count_lines(const fs::path& p) {
-  const std::string text = read_text(p);
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
-
-// Starts the binary with stdout and stderr to files; returns its pid.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  std::vector<std::string> all{STIGMERGY_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const std::string out_path = out.string(), err_path = err.string();  // no allocation after fork
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int o = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// The exit status, or 128 + the signal that killed it (the shell's convention).
-int wait_for(pid_t pid) {
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-}
-
-// Waits until the journal holds at least `lines` lines, or the child has ended; false if it ended first.
-bool wait_for_lines(const fs::path& journal, int lines, pid_t pid) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(journal) && count_lines(journal) >= lines) return true;
-    int raw = 0;
-    if (::waitpid(pid, &raw, WNOHANG) == pid) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return false;
-}
+using stigmergy::testing::count_lines;
+using stigmergy::testing::spawn;
+using stigmergy::testing::wait_for;
+using stigmergy::testing::wait_for_lines;
 
 class ReproduceResume : public stigmergy::testing::CliTest {
  protected:

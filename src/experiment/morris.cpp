@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "stigmergy/statistics.hpp"
+#include "stigmergy/sweep.hpp"
 
 namespace stigmergy {
 
@@ -41,6 +42,20 @@ ElementaryEffects elementary_effects(std::span<const double> effects, int resamp
   out.mu_star_lo = resamples > 0 ? percentile(means, tail) : out.mu_star;
   out.mu_star_hi = resamples > 0 ? percentile(means, 1.0 - tail) : out.mu_star;
   return out;
+}
+
+std::vector<double> morris_effects(const Design& d, const std::vector<const DesignPoint*>& points, int k,
+                                   std::span<const double> y) {
+  std::vector<double> effects;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const DesignPoint& now = *points[i];
+    const DesignPoint& before = *points[i - 1];
+    if (now.varied != k || now.trajectory != before.trajectory) continue;
+    // Morris's step, exactly +-delta, so that equal differences give equal effects to the bit.
+    const double step = now.unit[k] > before.unit[k] ? d.morris_delta : -d.morris_delta;
+    effects.push_back((y[now.index] - y[before.index]) / step);
+  }
+  return effects;
 }
 
 }  // namespace stigmergy

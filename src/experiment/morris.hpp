@@ -5,6 +5,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "stigmergy/rng.hpp"
 
@@ -19,5 +20,15 @@ struct ElementaryEffects {
 };
 
 ElementaryEffects elementary_effects(std::span<const double> effects, int resamples, Rng& rng, double level = 0.95);
+
+struct Design;
+struct DesignPoint;
+struct Experiment;
+
+// The elementary effects of screened factor k in one stratum of a Morris design, from a metric y at every
+// design point (y[point index]): at each step of a trajectory that moves k, (y(x + delta e_k) - y(x)) /
+// (+-delta) on the unit grid, one per trajectory, in trajectory order.
+std::vector<double> morris_effects(const Design& d, const std::vector<const DesignPoint*>& stratum, int k,
+                                   std::span<const double> y);
 
 }  // namespace stigmergy

@@ -48,7 +48,11 @@ std::vector<Scenario> point_scenarios(const Experiment& e, const Design& d) {
       out.push_back(point_scenario(e, p));
     } catch (const InputError& error) {
       std::vector<Problem> named = error.problems();
-      for (Problem& problem : named) problem.allowed += fmt::format(" (design point {})", p.index);
+      std::vector<std::string> values;
+      for (std::size_t k = 0; k < p.values.size(); ++k)
+        values.push_back(fmt::format("{} = {}", e.factors[k].key, to_string(p.values[k])));
+      for (Problem& problem : named)
+        problem.allowed += fmt::format(" (design point {}: {})", p.index, fmt::join(values, ", "));
       throw InputError(named);
     }
   }

@@ -139,16 +139,9 @@ std::string effects_csv(const Experiment& e, const Design& d, const std::vector<
     for (std::size_t k = 0; k < e.factors.size(); ++k) {
       if (e.factors[k].cross) continue;
       for (std::size_t m = 0; m < std::size(kMetrics); ++m) {
-        // EE = (y(x + delta e_k) - y(x)) / delta on the unit grid: one per trajectory, at the step that moves k.
-        std::vector<double> effects;
-        for (std::size_t i = 1; i < points.size(); ++i) {
-          const DesignPoint& now = *points[i];
-          const DesignPoint& before = *points[i - 1];
-          if (now.varied != static_cast<int>(k) || now.trajectory != before.trajectory) continue;
-          // Morris's step, exactly +-delta, so that equal differences give equal effects to the bit.
-          const double step = now.unit[k] > before.unit[k] ? d.morris_delta : -d.morris_delta;
-          effects.push_back((kMetrics[m].of(stats[now.index]) - kMetrics[m].of(stats[before.index])) / step);
-        }
+        std::vector<double> y;
+        for (const PointStats& st : stats) y.push_back(kMetrics[m].of(st));
+        const std::vector<double> effects = morris_effects(d, points, static_cast<int>(k), y);
         Rng rng(mix_seed(mix_seed(e.scenario.seed, kEffectsStream, static_cast<std::uint64_t>(stratum)), k, m));
         const ElementaryEffects ee = elementary_effects(effects, kEffectsResamples, rng);
         fmt::format_to(std::back_inserter(out), "{}{},{},{},{},{},{},{},{}\n", prefix, csv_field(e.factors[k].key),
@@ -198,7 +191,8 @@ std::string response_csv(const Experiment& e, const Design& d, const SweepRuns& 
       if (e.design == DesignKind::kGrid) {
         for (int k = 0; k < n; ++k) {
           if (k == f || is_numeric(p.values[k])) continue;
-          group += (group.empty() ? "" : ", ") + e.factors[k].key + " = " + to_string(p.values[k]);
+          if (!group.empty()) group += "; ";  // no comma: gnuplot reads the group from response.csv
+          group += e.factors[k].key + " = " + to_string(p.values[k]);
         }
       }
       if (group.empty()) group = e.design == DesignKind::kOneAtATime ? "others at the scenario's values" : "all";

@@ -35,22 +35,19 @@ std::optional<KeyValue> to_key_value(const toml::node& n) {
   return std::nullopt;
 }
 
-bool is_number(const KeyValue& v) {
-  return std::holds_alternative<double>(v) || std::holds_alternative<std::int64_t>(v);
-}
-double as_number(const KeyValue& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  return static_cast<double>(std::get<std::int64_t>(v));
-}
-
 // Checks one value of a factor by setting it over the base scenario: the messages of a scenario file's key,
 // naming the experiment file and the value's line.
 void check_value(const Experiment& e, const std::string& key, const KeyValue& value, int line, ProblemList& problems) {
   try {
     (void)override_scenario(e.scenario, {{key, value, line}}, e.source);
   } catch (const InputError& error) {
-    for (const Problem& p : error.problems())
-      if (!problems.has_key(p.key)) problems.add(p.key, p.value, p.allowed);
+    for (const Problem& p : error.problems()) {
+      if (problems.has_key(p.key)) continue;
+      // A problem with another key (pucks that no longer fit a narrower arena) says which value caused it.
+      const bool own = p.allowed.find("(line ") != std::string::npos;
+      problems.add(p.key, p.value,
+                   own ? p.allowed : fmt::format("{} (with {} = {}, line {})", p.allowed, key, to_string(value), line));
+    }
   }
 }
 
@@ -265,7 +262,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
                    "a Morris design screens numeric ranges: give range = { from, to }, or cross = true to repeat the "
                    "screening at each value" + line_of(*t));
     // Every value through the scenario's own checks.
-    if (!problems.has_key(fkey + ".key"))
+    if (!problems.has_key(fkey + ".key") && !problems.has_key(fkey + ".range"))
       for (std::size_t k = 0; k < f.values.size(); ++k) check_value(e, f.key, f.values[k], f.value_lines[k], problems);
     e.factors.push_back(std::move(f));
   }

@@ -143,7 +143,10 @@ void write_morris_figure(const fs::path& d) {
     strata.clear();
     for (const auto& row : csv.rows) {
       std::string label;
-      for (int k = 0; k < factor_col; ++k) label += (k ? "; " : "") + row[k];
+      for (int k = 0; k < factor_col; ++k) {
+        if (k) label += "; ";
+        label += row[k];
+      }
       if (std::find(strata.begin(), strata.end(), label) == strata.end()) strata.push_back(label);
     }
   }
