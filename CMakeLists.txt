@@ -94,7 +94,7 @@ if(STIGMERGY_BUILD_TESTS)
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
   # The fuzz targets' seed corpora (data/ and fuzz/corpus/, merged from earlier fuzz runs) and every crash a fuzz run ever found, replayed as ordinary tests.
-  foreach(target scenario network)
+  foreach(target scenario network experiment)
     add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
     target_link_libraries(fuzz_replay_${target} PRIVATE stigmergy_core)
   endforeach()
@@ -102,6 +102,8 @@ if(STIGMERGY_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/scenario    ${CMAKE_SOURCE_DIR}/fuzz/regressions/scenario)
   add_test(NAME FuzzReplay.network COMMAND fuzz_replay_network ${CMAKE_SOURCE_DIR}/data/networks
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/network    ${CMAKE_SOURCE_DIR}/fuzz/regressions/network)
+  add_test(NAME FuzzReplay.experiment COMMAND fuzz_replay_experiment ${CMAKE_SOURCE_DIR}/data/experiments
+    ${CMAKE_SOURCE_DIR}/fuzz/corpus/experiment ${CMAKE_SOURCE_DIR}/fuzz/regressions/experiment)
 endif()
 
 if(STIGMERGY_BUILD_BENCH)
@@ -114,7 +116,7 @@ if(STIGMERGY_BUILD_BENCH)
 endif()
 
 if(STIGMERGY_FUZZ)
-  foreach(target scenario network)
+  foreach(target scenario network experiment)
     add_executable(fuzz_${target} fuzz/${target}_fuzz.cpp)
     target_link_libraries(fuzz_${target} PRIVATE stigmergy_core)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -3,7 +3,7 @@ PRESET ?= release
 JOBS   ?= 2
 BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,$(if $(filter debug,$(PRESET)),build-debug,$(if $(filter tsan,$(PRESET)),build-tsan,build)))
 
-.PHONY: deps configure build test run bench sanitize tsan fuzz clean
+.PHONY: deps configure build app test run study bench sanitize tsan fuzz clean
 
 deps:
 	@scripts/install-deps.sh
@@ -14,13 +14,26 @@ configure: deps
 build: configure
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
+# The command line alone, without the test suite and benchmarks (what `make run` and `make study` need).
+app: configure
+	@cmake --build --preset $(PRESET) -j $(JOBS) --target stigmergy
+
 # CTEST_ARGS: e.g. -E Behaviour to leave out the slow behaviour runs (the sanitizer build does).
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS) $(CTEST_ARGS)
 
-# The main job: the paper's experiments (every controller x 1 and 2 robots), with statistics, into results/.
-run: build
+# The main job: the paper's experiments (every controller x 1 and 2 robots, 100 runs each), with statistics,
+# into results/.
+run: app
 	./$(BUILD_DIR)/stigmergy reproduce --scenario data/scenarios/paper.toml --jobs $(JOBS) --out results
+
+# The three studies of docs/sensitivity.md: swarm size, a Morris screening of the reconstruction and its
+# one-at-a-time follow-up, and the paper's claims across the most influential unknowns (results/study-*).
+STUDIES := robots sensitivity sensitivity-oat claims
+study: app
+	@for s in $(STUDIES); do \
+	  ./$(BUILD_DIR)/stigmergy sweep data/experiments/$$s.toml --jobs $(JOBS) --out results/study-$$s --resume || exit $$?; \
+	done
 
 bench: build
 	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

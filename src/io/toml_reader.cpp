@@ -29,6 +29,10 @@ std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(Problem{path, "", "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"});
+  // Far beyond any scenario, network or experiment file (a few KB): refuse rather than read gigabytes.
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  if (std::filesystem::file_size(path, ec) > kMaxBytes && !ec)
+    throw InputError(Problem{path, "", "", "is larger than 16 MiB: not a scenario, network or experiment file"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Problem{path, "", "", "cannot be read"});
   std::ostringstream text;
