@@ -42,9 +42,9 @@ bench: build
 sanitize:
 	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E Behaviour"
 
-# ThreadSanitizer on the tests of the parallel reproduce runner (in process and through the binary).
+# ThreadSanitizer on the tests of the parallel sweep runner: reproduce and sweep, in process and through the binary.
 tsan:
-	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R Reproduce"
+	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R 'Reproduce|SweepCli'"
 
 clean:
 	rm -rf build build-debug build-sanitize build-tsan build-fuzz
