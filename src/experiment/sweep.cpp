@@ -93,11 +93,12 @@ class JournalPump {
   JournalPump(const JournalPump&) = delete;
   JournalPump& operator=(const JournalPump&) = delete;
 
-  void push(std::string line) {
+  // A finished run, written to its line by the journal thread (not by the worker, which goes on simulating).
+  // The run must stay unchanged until close().
+  void push(const SweepRun* run) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      pending_ += line;
-      ++pending_lines_;
+      pending_.push_back(run);
     }
     wake_.notify_one();
   }
@@ -118,13 +119,15 @@ class JournalPump {
   void pump() {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [this] { return closing_ || pending_lines_ > 0; });
-      if (pending_lines_ == 0 && closing_) return;
-      std::string lines = std::exchange(pending_, std::string());
-      const int count = std::exchange(pending_lines_, 0);
+      wake_.wait(lock, [this] { return closing_ || !pending_.empty(); });
+      if (pending_.empty() && closing_) return;
+      const std::vector<const SweepRun*> runs = std::exchange(pending_, {});
       lock.unlock();
       if (!failed_.load()) {
         try {
+          std::string lines;
+          for (const SweepRun* r : runs) lines += journal_run_line(*r);
+          const int count = static_cast<int>(runs.size());
           writer_.append(lines);  // one write and one fsync for every line waiting
           durable_.fetch_add(count);
         } catch (...) {
@@ -139,8 +142,7 @@ class JournalPump {
   JournalWriter& writer_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::string pending_;
-  int pending_lines_ = 0;
+  std::vector<const SweepRun*> pending_;
   bool closing_ = false;
   std::atomic<int> durable_{0};
   std::atomic<bool> failed_{false};
@@ -235,9 +237,9 @@ SweepOutcome sweep(const SweepOptions& o) {
   ctx.abort = &pump.failed();
   ctx.tick_period_s = o.progress_period_s;
   ctx.on_done = [&](SweepRun&& r) {
-    std::string line = journal_run_line(r);
-    runs[r.point][r.replicate] = std::move(r);  // its own slot: no other thread touches it
-    pump.push(std::move(line));
+    SweepRun& slot = runs[r.point][r.replicate];  // its own slot: no other thread touches it
+    slot = std::move(r);
+    pump.push(&slot);
   };
   ctx.tick = [&] {
     if (o.on_progress)
