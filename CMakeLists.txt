@@ -15,6 +15,7 @@ option(STIGMERGY_TSAN "Build with ThreadSanitizer (for the parallel reproduce ru
 option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
 option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STIGMERGY_BUILD_VIEW "Build stigmergy-view, the window of `stigmergy view` (GLFW, OpenGL 3, Dear ImGui)" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -73,9 +74,31 @@ target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CUR
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
-add_executable(stigmergy ${STIGMERGY_APP_SOURCES})
+# apps/view/options.cpp: `stigmergy view` parses the viewer's options itself (no GL in it), then execs
+# stigmergy-view.
+add_executable(stigmergy ${STIGMERGY_APP_SOURCES} apps/view/options.cpp)
 target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
 set_target_properties(stigmergy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The viewer's model (the live run, the replay record, the script, what to draw): no GL, so that the tests
+# link it and run without a display.
+file(GLOB STIGMERGY_VIEW_MODEL_SOURCES CONFIGURE_DEPENDS apps/view/model/*.cpp)
+add_library(stigmergy_view_model STATIC ${STIGMERGY_VIEW_MODEL_SOURCES})
+target_include_directories(stigmergy_view_model PUBLIC apps PRIVATE src)
+target_link_libraries(stigmergy_view_model PUBLIC stigmergy_core)
+
+# stigmergy-view: the window. GL, GLFW and Dear ImGui (Debian's libimgui-dev ships the GLFW and OpenGL 3
+# backends compiled into libimgui.a) are linked here only.
+if(STIGMERGY_BUILD_VIEW)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  file(GLOB STIGMERGY_VIEW_SOURCES CONFIGURE_DEPENDS apps/view/gl/*.cpp)
+  add_executable(stigmergy-view ${STIGMERGY_VIEW_SOURCES} apps/view/options.cpp apps/stigmergy/scenario_options.cpp)
+  target_include_directories(stigmergy-view PRIVATE apps src)
+  target_link_libraries(stigmergy-view PRIVATE stigmergy_view_model CLI11::CLI11 glfw OpenGL::GL PkgConfig::IMGUI)
+  set_target_properties(stigmergy-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 if(STIGMERGY_BUILD_TESTS)
   enable_testing()
@@ -84,9 +107,14 @@ if(STIGMERGY_BUILD_TESTS)
   file(GLOB STIGMERGY_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(stigmergy_tests ${STIGMERGY_TEST_SOURCES})
   target_include_directories(stigmergy_tests PRIVATE src tests)
-  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main)
   target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
   add_dependencies(stigmergy_tests stigmergy)
+  if(STIGMERGY_BUILD_VIEW)
+    # The viewer's tests run it under Xvfb with Mesa's software OpenGL (tests/view_test.cpp).
+    target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_VIEW_BINARY="$<TARGET_FILE:stigmergy-view>")
+    add_dependencies(stigmergy_tests stigmergy-view)
+  endif()
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
   # The fuzz targets' seed corpora (data/ and fuzz/corpus/, merged from earlier fuzz runs) and every crash a fuzz run ever found, replayed as ordinary tests.

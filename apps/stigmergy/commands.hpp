@@ -18,6 +18,8 @@ Action add_run_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_reproduce_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
+// argv: the command line as typed, handed on to stigmergy-view.
+Action add_view_command(CLI::App& app, int argc, char** argv);
 
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.
 struct ScenarioOptions {

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const cli::Action bench = cli::add_bench_command(app);
   const cli::Action reproduce = cli::add_reproduce_command(app);
   const cli::Action plot = cli::add_plot_command(app);
+  const cli::Action view = cli::add_view_command(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("reproduce")) return reproduce();
     if (app.got_subcommand("plot")) return plot();
+    if (app.got_subcommand("view")) return view();
     return 2;
   } catch (const InputError& e) {
     for (const Problem& p : e.problems()) std::fprintf(stderr, "stigmergy: error: %s\n", p.line().c_str());

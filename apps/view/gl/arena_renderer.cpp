@@ -1,0 +1,551 @@
+#include "view/gl/arena_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace stigmergy::view {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// Below these sizes on screen a puck or a robot is drawn bigger, so that a swarm seen whole stays visible.
+constexpr double kMinPuckPx = 1.5;
+constexpr double kMinRobotPx = 3.0;
+constexpr double kWallPx = 4.0;
+
+// The snapshot's colours that render.hpp does not export (src/render/snapshot.cpp).
+constexpr Rgb kWallColour{47, 47, 47};
+constexpr Rgb kRobotOutline{43, 52, 64};
+constexpr Rgb kGripperColour{61, 70, 80};
+constexpr Rgb kSingletonOutline{107, 107, 107};
+constexpr Rgb kIrIdle{70, 130, 180};
+constexpr Rgb kIrSeeing{214, 39, 40};
+constexpr Rgb kConcentrationColour{120, 100, 60};
+constexpr Rgb kSelectionColour{255, 140, 0};
+constexpr Rgb kGoalColour{44, 160, 44};
+constexpr Rgb kTrailColour{43, 52, 64};
+
+struct Rgba8 {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+};
+Rgba8 rgba(Rgb c, double alpha = 1.0) { return {c.r, c.g, c.b, static_cast<std::uint8_t>(std::lround(alpha * 255))}; }
+Rgb darker(Rgb c, double f) {
+  return {static_cast<std::uint8_t>(c.r * f), static_cast<std::uint8_t>(c.g * f), static_cast<std::uint8_t>(c.b * f)};
+}
+
+struct DiscInstance {
+  float x, y;
+  Rgba8 fill, outline;
+  float lift_px;
+};
+struct RobotInstance {
+  float x, y, c, s, flags;
+};
+struct SolidVertex {
+  float x, y;
+  Rgba8 colour;
+};
+
+constexpr const char* kProjection = R"(
+uniform vec2 u_scale;
+uniform vec2 u_offset;
+vec4 project(vec2 p_m) { return vec4(p_m * u_scale + u_offset, 0.0, 1.0); }
+)";
+
+constexpr const char* kDiscVertex = R"(
+layout(location = 0) in vec2 a_corner;
+layout(location = 1) in vec2 a_centre;
+layout(location = 2) in vec4 a_fill;
+layout(location = 3) in vec4 a_outline;
+layout(location = 4) in float a_lift_px;
+uniform float u_radius_m, u_min_px, u_ppm;
+out vec2 v_local_px;
+out vec4 v_fill;
+out vec4 v_outline;
+flat out float v_r_px;
+void main() {
+  float r_px = max(u_radius_m * u_ppm, u_min_px);
+  float ext = r_px + 1.0;
+  vec2 centre = a_centre + vec2(a_lift_px) / u_ppm;
+  gl_Position = project(centre + a_corner * ext / u_ppm);
+  v_local_px = a_corner * ext;
+  v_fill = a_fill;
+  v_outline = a_outline;
+  v_r_px = r_px;
+}
+)";
+
+constexpr const char* kDiscFragment = R"(
+in vec2 v_local_px;
+in vec4 v_fill;
+in vec4 v_outline;
+flat in float v_r_px;
+uniform float u_outline_px;
+out vec4 o_colour;
+void main() {
+  float d = length(v_local_px);
+  if (d > v_r_px) discard;
+  vec4 c = d > v_r_px - u_outline_px ? v_outline : v_fill;
+  if (c.a == 0.0) discard;
+  o_colour = c;
+}
+)";
+
+// A robot in its own frame (x forward, y to the left), as draw_robot in snapshot.cpp: the body with its
+// outline, the heading from 0.3 R to 0.92 R, the held puck at the scoop centre g, and the U-shaped gripper
+// around g open to the front, on top.
+constexpr const char* kRobotVertex = R"(
+layout(location = 0) in vec2 a_corner;
+layout(location = 1) in vec2 a_centre;
+layout(location = 2) in vec2 a_heading;
+layout(location = 3) in float a_flags;
+uniform vec4 u_geom;  // R, r_puck, scoop reach, gripper half gap
+uniform float u_ppm, u_min_px;
+out vec2 v_local_m;
+flat out float v_k;
+flat out float v_flags;
+void main() {
+  float R = u_geom.x, rp = u_geom.y, gx = u_geom.z, hg = u_geom.w;
+  float k = max(1.0, u_min_px / (R * u_ppm));
+  float m = 3.0 / (u_ppm * k);
+  vec2 lo = vec2(-R - m, -max(R, hg) - m), hi = vec2(gx + 0.8 * rp + m, max(R, hg) + m);
+  vec2 local = mix(lo, hi, a_corner * 0.5 + 0.5);
+  vec2 world = a_centre + k * vec2(a_heading.x * local.x - a_heading.y * local.y,
+                                   a_heading.y * local.x + a_heading.x * local.y);
+  gl_Position = project(world);
+  v_local_m = local;
+  v_k = k;
+  v_flags = a_flags;
+}
+)";
+
+constexpr const char* kRobotFragment = R"(
+in vec2 v_local_m;
+flat in float v_k;
+flat in float v_flags;
+uniform vec4 u_geom;
+uniform float u_ppm;
+uniform vec3 u_body, u_outline, u_gripper, u_puck, u_puck_outline;
+out vec4 o_colour;
+float segment(vec2 p, vec2 a, vec2 b) {
+  vec2 ab = b - a;
+  float t = clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+  return length(p - a - t * ab);
+}
+void main() {
+  float R = u_geom.x, rp = u_geom.y, gx = u_geom.z, hg = u_geom.w;
+  float px = 1.0 / (u_ppm * v_k);
+  vec2 p = v_local_m;
+  float arm = 0.8 * rp;
+  float du = p.x >= gx ? min(segment(p, vec2(gx, hg), vec2(gx + arm, hg)), segment(p, vec2(gx, -hg), vec2(gx + arm, -hg)))
+                       : abs(length(p - vec2(gx, 0.0)) - hg);
+  bool holding = mod(v_flags, 2.0) >= 1.0;
+  float dp = length(p - vec2(gx, 0.0));
+  float r = length(p);
+  vec3 c;
+  if (du <= 1.5 * px) c = u_gripper;
+  else if (holding && dp <= rp) c = dp > rp - 1.0 * px ? u_puck_outline : u_puck;
+  else if (segment(p, vec2(0.3 * R, 0.0), vec2(0.92 * R, 0.0)) <= 1.1 * px) c = u_outline;
+  else if (r <= R - 0.8 * px) c = u_body;
+  else if (r <= R + 0.8 * px) c = u_outline;
+  else discard;
+  o_colour = vec4(c, 1.0);
+}
+)";
+
+// Trails: one line segment per robot and pair of consecutive samples, read from a buffer texture holding
+// the ring of samples (slot-major), fading with age. No vertex attributes: everything from gl_VertexID.
+constexpr const char* kTrailVertex = R"(
+uniform samplerBuffer u_xy;
+uniform int u_robots, u_slots, u_head, u_count;
+out float v_alpha;
+void main() {
+  int segment = gl_VertexID / 2;
+  int age = segment / u_robots + (gl_VertexID % 2);
+  int robot = segment % u_robots;
+  int slot = (u_head - age + u_slots) % u_slots;
+  vec2 p = texelFetch(u_xy, slot * u_robots + robot).xy;
+  gl_Position = project(p);
+  v_alpha = 0.55 * (1.0 - float(age) / float(u_count - 1));
+}
+)";
+
+constexpr const char* kTrailFragment = R"(
+in float v_alpha;
+uniform vec3 u_colour;
+out vec4 o_colour;
+void main() { o_colour = vec4(u_colour, v_alpha); }
+)";
+
+constexpr const char* kSolidVertex = R"(
+layout(location = 0) in vec2 a_position;
+layout(location = 1) in vec4 a_colour;
+out vec4 v_colour;
+void main() { gl_Position = project(a_position); v_colour = a_colour; }
+)";
+
+constexpr const char* kSolidFragment = R"(
+in vec4 v_colour;
+out vec4 o_colour;
+void main() { o_colour = v_colour; }
+)";
+
+GLuint compile(GLenum kind, const std::string& source, const char* name) {
+  const GLuint shader = glCreateShader(kind);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(fmt::format("OpenGL: the {} shader does not compile: {}", name, log));
+  }
+  return shader;
+}
+
+GLuint link(const char* vertex, const char* fragment, const char* name, bool projection) {
+  const std::string header = "#version 330 core\n";
+  const GLuint vs = compile(GL_VERTEX_SHADER, header + (projection ? kProjection : "") + vertex, name);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, header + fragment, name);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    throw std::runtime_error(fmt::format("OpenGL: the {} program does not link: {}", name, log));
+  }
+  return program;
+}
+
+void set_rgb(GLint location, Rgb c) { glUniform3f(location, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f); }
+
+// A wedge (circular sector) around (x, y) from angle a0 to a1 as triangles.
+void wedge(std::vector<SolidVertex>& out, double x, double y, double radius, double a0, double a1, Rgba8 colour) {
+  constexpr int kSegments = 24;
+  for (int k = 0; k < kSegments; ++k) {
+    const double t0 = a0 + (a1 - a0) * k / kSegments, t1 = a0 + (a1 - a0) * (k + 1) / kSegments;
+    out.push_back({static_cast<float>(x), static_cast<float>(y), colour});
+    out.push_back({static_cast<float>(x + radius * std::cos(t0)), static_cast<float>(y + radius * std::sin(t0)), colour});
+    out.push_back({static_cast<float>(x + radius * std::cos(t1)), static_cast<float>(y + radius * std::sin(t1)), colour});
+  }
+}
+
+// A line from a to b, `width_m` wide, as two triangles.
+void line(std::vector<SolidVertex>& out, double ax, double ay, double bx, double by, double width_m, Rgba8 colour) {
+  const double dx = bx - ax, dy = by - ay, len = std::hypot(dx, dy);
+  if (len <= 0.0) return;
+  const double nx = -dy / len * 0.5 * width_m, ny = dx / len * 0.5 * width_m;
+  const SolidVertex a0{static_cast<float>(ax + nx), static_cast<float>(ay + ny), colour};
+  const SolidVertex a1{static_cast<float>(ax - nx), static_cast<float>(ay - ny), colour};
+  const SolidVertex b0{static_cast<float>(bx + nx), static_cast<float>(by + ny), colour};
+  const SolidVertex b1{static_cast<float>(bx - nx), static_cast<float>(by - ny), colour};
+  out.insert(out.end(), {a0, a1, b0, b0, a1, b1});
+}
+
+void rect(std::vector<SolidVertex>& out, double x0, double y0, double x1, double y1, Rgba8 colour) {
+  const SolidVertex a{static_cast<float>(x0), static_cast<float>(y0), colour},
+      b{static_cast<float>(x1), static_cast<float>(y0), colour}, c{static_cast<float>(x1), static_cast<float>(y1), colour},
+      d{static_cast<float>(x0), static_cast<float>(y1), colour};
+  out.insert(out.end(), {a, b, c, a, c, d});
+}
+
+}  // namespace
+
+ArenaRenderer::ArenaRenderer() {
+  disc_.id = link(kDiscVertex, kDiscFragment, "disc", true);
+  robot_.id = link(kRobotVertex, kRobotFragment, "robot", true);
+  trail_.id = link(kTrailVertex, kTrailFragment, "trail", true);
+  solid_.id = link(kSolidVertex, kSolidFragment, "solid", true);
+  for (Program* p : {&disc_, &robot_, &trail_, &solid_}) {
+    p->scale = glGetUniformLocation(p->id, "u_scale");
+    p->offset = glGetUniformLocation(p->id, "u_offset");
+  }
+  disc_radius_ = glGetUniformLocation(disc_.id, "u_radius_m");
+  disc_min_px_ = glGetUniformLocation(disc_.id, "u_min_px");
+  disc_outline_px_ = glGetUniformLocation(disc_.id, "u_outline_px");
+  disc_ppm_ = glGetUniformLocation(disc_.id, "u_ppm");
+  robot_geom_ = glGetUniformLocation(robot_.id, "u_geom");
+  robot_ppm_ = glGetUniformLocation(robot_.id, "u_ppm");
+  robot_min_px_ = glGetUniformLocation(robot_.id, "u_min_px");
+  trail_robots_ = glGetUniformLocation(trail_.id, "u_robots");
+  trail_slots_ = glGetUniformLocation(trail_.id, "u_slots");
+  trail_head_ = glGetUniformLocation(trail_.id, "u_head");
+  trail_count_ = glGetUniformLocation(trail_.id, "u_count");
+  trail_tex_ = glGetUniformLocation(trail_.id, "u_xy");
+
+  const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+  glGenBuffers(1, &quad_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+
+  auto corner = [&]() {
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  };
+  auto attribute = [](GLuint index, GLint size, GLenum type, GLboolean normalise, GLsizei stride, std::size_t at) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, size, type, normalise, stride, reinterpret_cast<const void*>(at));
+    glVertexAttribDivisor(index, 1);
+  };
+
+  glGenVertexArrays(1, &disc_vao_);
+  glBindVertexArray(disc_vao_);
+  corner();
+  glGenBuffers(1, &disc_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, disc_vbo_);
+  attribute(1, 2, GL_FLOAT, GL_FALSE, sizeof(DiscInstance), offsetof(DiscInstance, x));
+  attribute(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(DiscInstance), offsetof(DiscInstance, fill));
+  attribute(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(DiscInstance), offsetof(DiscInstance, outline));
+  attribute(4, 1, GL_FLOAT, GL_FALSE, sizeof(DiscInstance), offsetof(DiscInstance, lift_px));
+
+  glGenVertexArrays(1, &robot_vao_);
+  glBindVertexArray(robot_vao_);
+  corner();
+  glGenBuffers(1, &robot_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, robot_vbo_);
+  attribute(1, 2, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, x));
+  attribute(2, 2, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, c));
+  attribute(3, 1, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, flags));
+
+  glGenVertexArrays(1, &trail_vao_);
+  glGenBuffers(1, &trail_tbo_);
+  glGenTextures(1, &trail_tex_id_);
+
+  glGenVertexArrays(1, &solid_vao_);
+  glBindVertexArray(solid_vao_);
+  glGenBuffers(1, &solid_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, solid_vbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(SolidVertex), reinterpret_cast<const void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SolidVertex),
+                        reinterpret_cast<const void*>(offsetof(SolidVertex, colour)));
+  glBindVertexArray(0);
+}
+
+ArenaRenderer::~ArenaRenderer() {
+  for (GLuint b : {quad_vbo_, disc_vbo_, robot_vbo_, trail_tbo_, solid_vbo_}) glDeleteBuffers(1, &b);
+  for (GLuint a : {disc_vao_, robot_vao_, trail_vao_, solid_vao_}) glDeleteVertexArrays(1, &a);
+  glDeleteTextures(1, &trail_tex_id_);
+  for (Program* p : {&disc_, &robot_, &trail_, &solid_}) glDeleteProgram(p->id);
+}
+
+void ArenaRenderer::upload(GLuint buffer, const void* data, std::size_t bytes, std::size_t& capacity) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  // Orphan and refill: the driver need not wait for the previous frame's draw to finish with the buffer.
+  if (bytes > capacity) capacity = std::max(bytes, 2 * capacity);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
+  if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+}
+
+void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& pucks, const Trails* trails,
+                         const ViewTransform& view, int fb_w, int fb_h, const DrawOptions& options) {
+  const double ppm = view.px_per_m;
+  const float sx = static_cast<float>(2.0 * ppm / fb_w), sy = static_cast<float>(2.0 * ppm / fb_h);
+  const float ox = static_cast<float>(2.0 * (view.viewport_x + 0.5 * view.viewport_w - view.centre_x_m * ppm) / fb_w - 1.0);
+  const float oy =
+      static_cast<float>(1.0 - 2.0 * (view.viewport_y + 0.5 * view.viewport_h + view.centre_y_m * ppm) / fb_h);
+  auto use = [&](const Program& p) {
+    glUseProgram(p.id);
+    glUniform2f(p.scale, sx, sy);
+    glUniform2f(p.offset, ox, oy);
+  };
+  const int vx = static_cast<int>(view.viewport_x), vw = static_cast<int>(view.viewport_w);
+  const int vy_gl = fb_h - static_cast<int>(view.viewport_y + view.viewport_h), vh = static_cast<int>(view.viewport_h);
+  glViewport(0, 0, fb_w, fb_h);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vx, vy_gl, vw, vh);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+
+  const double W = s.arena.width_m, H = s.arena.height_m, px = 1.0 / ppm;
+  const std::vector<SolidVertex>* solid = nullptr;
+  std::vector<SolidVertex> tris;
+  auto draw_solid = [&](const std::vector<SolidVertex>& v) {
+    if (v.empty()) return;
+    use(solid_);
+    upload(solid_vbo_, v.data(), v.size() * sizeof(SolidVertex), solid_capacity_);
+    glBindVertexArray(solid_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+  };
+  (void)solid;
+
+  // The floor.
+  rect(tris, 0.0, 0.0, W, H, rgba(kFloorColour));
+  draw_solid(tris);
+
+  // The selected robot's concentration sectors, to the walls and clipped to the arena, as in the snapshots.
+  const SectorOverlay& so = options.sectors;
+  const bool sectors = so.robot >= 0 && so.robot < static_cast<int>(w.robots.size());
+  const double half = 0.5 * s.sensors.sector_width_deg * kDegToRad;
+  if (sectors) {
+    const Robot& r = w.robots[so.robot];
+    tris.clear();
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const double far = std::hypot(W, H);
+    for (int k = 0; k < kSectors; ++k) {
+      const double c = r.theta_rad + s.sensors.sector_centres_deg[k] * kDegToRad;
+      wedge(tris, r.x_m, r.y_m, far, c - half, c + half, rgba(kConcentrationColour, k % 2 == 0 ? 0.07 : 0.03));
+      const Rgba8 edge = k + 1 == so.goal_sector ? rgba(kGoalColour, 0.9) : rgba(kConcentrationColour, 0.45);
+      const double width = (k + 1 == so.goal_sector ? 2.5 : 0.8) * px;
+      line(tris, r.x_m, r.y_m, r.x_m + far * std::cos(c - half), r.y_m + far * std::sin(c - half), width, edge);
+      line(tris, r.x_m, r.y_m, r.x_m + far * std::cos(c + half), r.y_m + far * std::sin(c + half), width, edge);
+    }
+    const int ax0 = std::max(vx, static_cast<int>(std::floor(view.x_px(0.0))));
+    const int ax1 = std::min(vx + vw, static_cast<int>(std::ceil(view.x_px(W))));
+    const int ay0 = std::max(static_cast<int>(view.viewport_y), static_cast<int>(std::floor(view.y_px(H))));
+    const int ay1 = std::min(static_cast<int>(view.viewport_y + view.viewport_h), static_cast<int>(std::ceil(view.y_px(0.0))));
+    if (ax1 > ax0 && ay1 > ay0) {
+      glScissor(ax0, fb_h - ay1, ax1 - ax0, ay1 - ay0);
+      draw_solid(tris);
+      glScissor(vx, vy_gl, vw, vh);
+    }
+    glDisable(GL_BLEND);
+  }
+
+  // Halos and pucks through the disc program.
+  auto draw_discs = [&](const std::vector<DiscInstance>& d, double radius_m, double min_px, double outline_px) {
+    if (d.empty()) return;
+    use(disc_);
+    glUniform1f(disc_radius_, static_cast<float>(radius_m));
+    glUniform1f(disc_min_px_, static_cast<float>(min_px));
+    glUniform1f(disc_ppm_, static_cast<float>(ppm));
+    glUniform1f(disc_outline_px_, static_cast<float>(outline_px));
+    upload(disc_vbo_, d.data(), d.size() * sizeof(DiscInstance), disc_capacity_);
+    glBindVertexArray(disc_vao_);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(d.size()));
+  };
+  std::vector<DiscInstance> discs;
+  discs.reserve(pucks.floor.size());
+  if (options.halos) {
+    for (const PuckDraw& d : pucks.floor) {
+      if (d.colour < 0) continue;
+      const Rgba8 c = rgba(halo_colour(d.colour));
+      discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), c, c, 0.0f});
+    }
+    draw_discs(discs, 0.5 * s.measure.cluster_distance_m, 0.0, 0.0);
+  }
+
+  if (options.trails && trails != nullptr && trails->filled >= 2 && trails->robots > 0) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    use(trail_);
+    glBindBuffer(GL_TEXTURE_BUFFER, trail_tbo_);
+    const std::size_t bytes = trails->xy.size() * sizeof(float);
+    if (bytes != trail_capacity_) {
+      glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(bytes), trails->xy.data(), GL_STREAM_DRAW);
+      trail_capacity_ = bytes;
+    } else {
+      glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), trails->xy.data());
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, trail_tex_id_);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, trail_tbo_);
+    glUniform1i(trail_tex_, 0);
+    glUniform1i(trail_robots_, trails->robots);
+    glUniform1i(trail_slots_, trails->slots);
+    glUniform1i(trail_head_, trails->head);
+    glUniform1i(trail_count_, trails->filled);
+    set_rgb(glGetUniformLocation(trail_.id, "u_colour"), kTrailColour);
+    glBindVertexArray(trail_vao_);
+    glDrawArrays(GL_LINES, 0, 2 * (trails->filled - 1) * trails->robots);
+    glDisable(GL_BLEND);
+  }
+
+  // Floor pucks: a stack's coins lifted by 2.5 px each, as in the snapshots.
+  discs.clear();
+  const double rp = s.pucks.radius_m;
+  for (const PuckDraw& d : pucks.floor) {
+    const Rgb fill = puck_colour(d.colour);
+    const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+    discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), rgba(fill), rgba(edge),
+                     static_cast<float>(kStackLiftPx * d.lift)});
+  }
+  const double puck_px = rp * ppm;
+  draw_discs(discs, rp, kMinPuckPx, puck_px >= 3.0 ? 1.0 : 0.0);
+
+  // Walls outside the floor, so that the floor is exactly the arena.
+  tris.clear();
+  const double t = kWallPx * px;
+  const Rgba8 wall = rgba(kWallColour);
+  rect(tris, -t, -t, W + t, 0.0, wall);
+  rect(tris, -t, H, W + t, H + t, wall);
+  rect(tris, -t, 0.0, 0.0, H, wall);
+  rect(tris, W, 0.0, W + t, H, wall);
+  // The selected robot's IR sectors (reach R + ir_range), filled when they see a wall or a robot.
+  if (sectors) {
+    const Robot& r = w.robots[so.robot];
+    draw_solid(tris);
+    tris.clear();
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (int k = 0; k < kSectors; ++k) {
+      const double c = r.theta_rad + s.sensors.sector_centres_deg[k] * kDegToRad;
+      const bool seen = so.obstacle[k];
+      wedge(tris, r.x_m, r.y_m, w.derived.ir_reach_m, c - half, c + half,
+            rgba(seen ? kIrSeeing : kIrIdle, seen ? 0.35 : 0.10));
+      const Rgba8 edge = rgba(seen ? kIrSeeing : kIrIdle, 0.6);
+      for (double a : {c - half, c + half})
+        line(tris, r.x_m, r.y_m, r.x_m + w.derived.ir_reach_m * std::cos(a), r.y_m + w.derived.ir_reach_m * std::sin(a),
+             0.8 * px, edge);
+    }
+    draw_solid(tris);
+    glDisable(GL_BLEND);
+  } else {
+    draw_solid(tris);
+  }
+
+  // Robots.
+  std::vector<RobotInstance> robots;
+  robots.reserve(w.robots.size());
+  for (const Robot& r : w.robots)
+    robots.push_back({static_cast<float>(r.x_m), static_cast<float>(r.y_m), static_cast<float>(r.cos_theta),
+                      static_cast<float>(r.sin_theta), r.held_puck >= 0 ? 1.0f : 0.0f});
+  if (!robots.empty()) {
+    use(robot_);
+    glUniform4f(robot_geom_, static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
+                static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + 0.0025));
+    glUniform1f(robot_ppm_, static_cast<float>(ppm));
+    glUniform1f(robot_min_px_, static_cast<float>(kMinRobotPx));
+    set_rgb(glGetUniformLocation(robot_.id, "u_body"), kRobotColour);
+    set_rgb(glGetUniformLocation(robot_.id, "u_outline"), kRobotOutline);
+    set_rgb(glGetUniformLocation(robot_.id, "u_gripper"), kGripperColour);
+    set_rgb(glGetUniformLocation(robot_.id, "u_puck"), kSingletonColour);
+    set_rgb(glGetUniformLocation(robot_.id, "u_puck_outline"), kSingletonOutline);
+    upload(robot_vbo_, robots.data(), robots.size() * sizeof(RobotInstance), robot_capacity_);
+    glBindVertexArray(robot_vao_);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(robots.size()));
+  }
+
+  // The selected robot's ring.
+  if (options.selected >= 0 && options.selected < static_cast<int>(w.robots.size())) {
+    const Robot& r = w.robots[options.selected];
+    const Rgba8 none{0, 0, 0, 0};
+    discs.assign(1, {static_cast<float>(r.x_m), static_cast<float>(r.y_m), none, rgba(kSelectionColour), 0.0f});
+    const double radius = std::max(s.robots.radius_m * ppm, kMinRobotPx) + 5.0;
+    draw_discs(discs, radius * px, 0.0, 3.0);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace stigmergy::view

@@ -1,0 +1,64 @@
+// The arena in OpenGL 3.3, drawn as the snapshots draw it (src/render/snapshot.cpp): floor and walls, each
+// cluster's halo, pucks coloured by cluster with stacks as offset coins, fading trails, the selected robot's
+// sectors, and robots with heading, U-shaped gripper and held puck. Every kind of thing is one instanced draw
+// call (a quad per instance, its shape cut out in the fragment shader), so that 10,000 robots and 100,000
+// pucks are a handful of calls and a few megabytes of instance data per frame.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "view/gl/gl.hpp"
+#include "view/model/live_run.hpp"
+#include "view/model/scene.hpp"
+
+namespace stigmergy::view {
+
+struct SectorOverlay {
+  int robot = -1;                               // -1: none drawn
+  std::array<bool, kSectors> obstacle{};        // IR bits (filled red when seeing)
+  std::array<double, kSectors> concentration{};  // D_i: the wedges to the walls, labelled N_i
+  int goal_sector = 0;                          // 1..5, outlined; 0 none
+};
+
+struct DrawOptions {
+  bool trails = true;
+  bool halos = true;
+  int selected = -1;
+  SectorOverlay sectors;
+};
+
+class ArenaRenderer {
+ public:
+  ArenaRenderer();
+  ~ArenaRenderer();
+  ArenaRenderer(const ArenaRenderer&) = delete;
+  ArenaRenderer& operator=(const ArenaRenderer&) = delete;
+
+  // Draws into the current framebuffer of `fb_w` x `fb_h` pixels (the window's), clipped to the view's
+  // viewport. `trails` may be null (a replay has none).
+  void draw(const Scenario& s, const World& w, const PuckScene& pucks, const Trails* trails, const ViewTransform& view,
+            int fb_w, int fb_h, const DrawOptions& options);
+
+ private:
+  struct Program {
+    GLuint id = 0;
+    GLint scale = -1, offset = -1;
+  };
+  void upload(GLuint buffer, const void* data, std::size_t bytes, std::size_t& capacity);
+
+  Program disc_, robot_, trail_, solid_;
+  GLint disc_radius_ = -1, disc_min_px_ = -1, disc_outline_px_ = -1, disc_ppm_ = -1;
+  GLint robot_geom_ = -1, robot_ppm_ = -1, robot_min_px_ = -1;
+  GLint trail_robots_ = -1, trail_slots_ = -1, trail_head_ = -1, trail_count_ = -1, trail_tex_ = -1;
+  GLuint quad_vbo_ = 0;
+  GLuint disc_vao_ = 0, disc_vbo_ = 0;
+  GLuint robot_vao_ = 0, robot_vbo_ = 0;
+  GLuint trail_vao_ = 0, trail_tbo_ = 0, trail_tex_id_ = 0;
+  GLuint solid_vao_ = 0, solid_vbo_ = 0;
+  std::size_t disc_capacity_ = 0, robot_capacity_ = 0, trail_capacity_ = 0, solid_capacity_ = 0;
+  std::vector<float> disc_data_, robot_data_, solid_data_;
+};
+
+}  // namespace stigmergy::view
