@@ -34,6 +34,8 @@ enum class Setup {
   kJournal,              // {dir}/res/.journal.jsonl holds the row's `journal` text
   kJournalIsADirectory,  // {dir}/res/.journal.jsonl is a directory
   kReadOnlyDir,          // {dir}/ro exists with mode 0555 (the program runs unprivileged when the test is root)
+  kScript,               // {dir}/script.txt holds the row's `script` text (stigmergy view --script)
+  kNoDisplay,            // the program runs without DISPLAY (stigmergy view)
 };
 
 // In `body`, `args`, `lines` and `journal`, {file} stands for the scenario file's path, {dir} for the scratch
@@ -46,6 +48,7 @@ struct BadInput {
   std::vector<std::string> lines;  // stderr, exactly: each line after its "stigmergy: error: "
   Setup setup = Setup::kNone;
   const char* journal = nullptr;
+  const char* script = nullptr;
 };
 
 // The journal rows resume this sweep.
@@ -379,6 +382,26 @@ const std::vector<BadInput>& cases() {
        {"plot", "{dir}"},
        {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json) or of `stigmergy reproduce` "
         "(curves.csv)"}},
+      // stigmergy view: checked before any window opens (so with or without a display).
+      {"ViewReplayDirMissing", nullptr, {"view", "--replay", "{dir}/nothing"},
+       {"--replay = {dir}/nothing: no such directory"}},
+      {"ViewReplayDirNotARun", nullptr, {"view", "--replay", "{dir}"},
+       {"{dir}/run.json: is missing: --replay needs a directory written by `stigmergy run --out`"}},
+      {"ViewReplayWithAScenarioOption", nullptr, {"view", "--replay", "{dir}", "--robots", "3"},
+       {"--robots excludes --replay (see stigmergy --help)"}},
+      {"ViewScriptUnknownAction", nullptr, {"view", "--script", "{dir}/script.txt"},
+       {"{dir}/script.txt: jump 5: unknown action; the actions are step N, decide N, minute N, seek T_S, select I, "
+        "select none, pause, play, wait N, speed X, speed max, drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot "
+        "NAME, quit (line 2)"},
+       Setup::kScript, nullptr, "step 2\njump 5\n"},
+      {"ViewScriptMissing", nullptr, {"view", "--script", "{dir}/nothing.txt"},
+       {"{dir}/nothing.txt: cannot be read (missing?)"}},
+      {"ViewBadWindowSize", nullptr, {"view", "--window", "100x5"},
+       {"--window = 100x5: WIDTHxHEIGHT in pixels, from 320x240 to 8192x8192"}},
+      {"ViewNegativeSpeed", nullptr, {"view", "--speed", "-2"},
+       {"--speed = -2: a real-time factor in [0, 1000000] (0: as fast as it goes)"}},
+      {"ViewNoRobots", nullptr, {"view", "--robots", "0"}, {"--robots: robots.count = 0: must be an integer in [1, 100000]"}},
+      {"ViewNoDisplay", nullptr, {"view"}, {"no display: set DISPLAY or use xvfb-run"}, Setup::kNoDisplay},
   };
   return rows;
 }
@@ -445,6 +468,12 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
       break;
     case Setup::kJournalIsADirectory:
       fs::create_directories(scratch_ / "res" / kReproduceJournal);
+      break;
+    case Setup::kScript:
+      write_file(scratch_ / "script.txt", row.script);
+      break;
+    case Setup::kNoDisplay:
+      prefix = "env -u DISPLAY";
       break;
     case Setup::kReadOnlyDir:
       fs::create_directories(scratch_ / "ro");
