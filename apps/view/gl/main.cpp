@@ -96,6 +96,8 @@ int view_main(const ViewOptions& options) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
   ImGui::StyleColorsLight();
+  ImGui::GetStyle().FramePadding = ImVec2(4.0f, 1.0f);
+  ImGui::GetStyle().ItemSpacing = ImVec2(6.0f, 3.0f);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   int status = 0;

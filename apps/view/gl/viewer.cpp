@@ -574,6 +574,7 @@ void Viewer::key(unsigned int c) {
     case 'b': select(robot_count() == 0 ? -1 : (selected_ + robot_count() - 1) % robot_count()); break;
     case 't': trails_ = !trails_; break;
     case 'h': halos_ = !halos_; break;
+    case 'g': show_plots_ = !show_plots_; break;
     case 'i': sensors_ = !sensors_; break;
     case 'f': fitted_ = false; break;
     case 'p': {
@@ -628,13 +629,18 @@ void Viewer::panels() {
   ImGui::Begin("stigmergy view", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
+  // The plots keep the panel's foot; the rest scrolls above them.
+  const float plots_h = show_plots_ ? 185.0f : 0.0f;
+  const float message_h = !message_.empty() && clock_s_ < message_until_ ? 2.0f * ImGui::GetTextLineHeightWithSpacing() : 0.0f;
+  ImGui::BeginChild("##scroll", ImVec2(0.0f, -(plots_h + message_h)));
   panel_run();
   panel_robot();
-  panel_plots();
-  if (!message_.empty() && clock_s_ < message_until_) {
+  ImGui::EndChild();
+  if (message_h > 0.0f) {
     ImGui::Separator();
     ImGui::TextWrapped("%s", message_.c_str());
   }
+  if (show_plots_) panel_plots();
   ImGui::End();
 }
 
@@ -674,7 +680,8 @@ void Viewer::panel_run() {
     if (live_->edited())
       ImGui::TextColored(ImVec4(0.84f, 0.15f, 0.16f, 1), "EDITED: %zu edit%s since minute %d", live_->edits().size(),
                          live_->edits().size() == 1 ? "" : "s", static_cast<int>(live_->edits().front().time_s / 60.0));
-    ImGui::Separator();
+  }
+  if (live_ && ImGui::TreeNode("New run (r, R, c, [ ])")) {
     const std::vector<std::string> names = controller_names();
     std::vector<const char*> items;
     for (const std::string& n : names) items.push_back(n.c_str());
@@ -696,7 +703,9 @@ void Viewer::panel_run() {
     if (ImGui::Button("New seed")) start(live_->scenario().seed + 1);
     ImGui::SameLine();
     if (ImGui::Button("Start")) start(seed_choice_);
-  } else {
+    ImGui::TreePop();
+  }
+  if (!live_) {
     const Recording& rec = *prep_.recording;
     float t = static_cast<float>(rec.frame_time_s(replay_frame_));
     if (ImGui::SliderFloat("time (s)", &t, static_cast<float>(rec.frame_time_s(0)), static_cast<float>(rec.end_s()),
@@ -793,7 +802,7 @@ void Viewer::panel_network(int robot) {
   }
   // The last minute of a_i, one line per antibody, the winner's thickest.
   const NetworkHistory& h = live_->network_history();
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, 110.0f);
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 90.0f);
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(250, 250, 250, 255));
@@ -814,6 +823,10 @@ void Viewer::panel_network(int robot) {
     }
   }
   ImGui::Dummy(size);
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) ImGui::SameLine(0.0f, 4.0f);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(antibody_colour(i)), "%d", i + 1);
+  }
   ImGui::TextDisabled("a_i over the last minute (right: now)");
   ImGui::TextDisabled("--trace row:");
   ImGui::PushTextWrapPos(0.0f);
@@ -821,8 +834,10 @@ void Viewer::panel_network(int robot) {
   ImGui::PopTextWrapPos();
 }
 
+// The curves of minutes.csv so far, at the panel's foot.
 void Viewer::panel_plots() {
-  if (!ImGui::CollapsingHeader("Clusters against minutes", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Separator();
+  ImGui::Text("Clusters against minutes (g)");
   std::vector<float> clusters, largest;
   const std::vector<MinuteRecord>& minutes = live_ ? live_->minutes() : prep_.recording->minutes();
   const double now_min = world().time_s / scenario().measure.record_period_s + 1e-9;
@@ -835,10 +850,10 @@ void Viewer::panel_plots() {
   const std::string c = clusters.empty() ? "" : fmt::format("clusters: {}", clusters.back());
   const std::string l = largest.empty() ? "" : fmt::format("largest: {}", largest.back());
   ImGui::PlotLines("##clusters", clusters.data(), static_cast<int>(clusters.size()), 0, c.c_str(), 0.0f, top,
-                   ImVec2(-1, 70));
+                   ImVec2(ImGui::GetContentRegionAvail().x, 62));
   ImGui::PlotLines("##largest", largest.data(), static_cast<int>(largest.size()), 0, l.c_str(), 0.0f, top,
-                   ImVec2(-1, 70));
-  ImGui::TextDisabled("one point per recorded minute (minutes.csv)");
+                   ImVec2(ImGui::GetContentRegionAvail().x, 62));
+  ImGui::TextDisabled("a point per recorded minute, 0 to %d", scenario().pucks.count);
 }
 
 void Viewer::labels() {
@@ -925,6 +940,7 @@ void Viewer::help_overlay() {
       {"f", "fit the arena"},
       {"n  b  esc", "next / previous robot / none"},
       {"t  h  i", "trails / halos / sectors of the selected robot"},
+      {"g", "the plots of clusters and largest cluster"},
       {"p", "screenshot (PNG and JSON into --screenshot-dir)"},
       {"v", "start / stop a numbered frame sequence"},
       {"tab", "hide / show the panel"},

@@ -91,7 +91,7 @@ class Viewer {
   Drag drag_ = Drag::kNone;
   int drag_index_ = -1;
   double drag_dx_m_ = 0.0, drag_dy_m_ = 0.0;
-  bool show_help_ = false, show_panel_ = true, trails_ = true, halos_ = true, sensors_ = true;
+  bool show_help_ = false, show_panel_ = true, show_plots_ = true, trails_ = true, halos_ = true, sensors_ = true;
   bool recording_frames_ = false;
   int frame_number_ = 0;
   std::string message_;
