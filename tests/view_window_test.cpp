@@ -212,6 +212,25 @@ TEST_F(ViewWindow, AnUneditedViewedRunWritesTheFilesOfStigmergyRun) {
   EXPECT_EQ(run_json["steps"], nlohmann::json::parse(read_file(ran / "run.json"))["steps"]);
 }
 
+// Interactively the simulation runs in a thread of its own, paced by the real clock: as fast as it goes, it
+// still records run's minutes, whatever the frames did meanwhile.
+TEST_F(ViewWindow, TheSimulationThreadRecordsTheSameRun) {
+  const fs::path ran = scratch_ / "ran", viewed = scratch_ / "viewed";
+  const CliResult a = run_cli({"run", "--controller", "rules", "--seed", "9", "--max-minutes", "2", "--no-figures",
+                               "--out", ran.string()},
+                              scratch_);
+  ASSERT_EQ(a.status, 0) << a.err;
+  const CliResult b = run_cli({"view", "--controller", "rules", "--seed", "9", "--max-minutes", "2", "--speed", "0",
+                               "--quit-after", "4", "--stats", "--out", viewed.string()},
+                              scratch_, "env DISPLAY=" + xvfb_->display());
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.out.find("frames="), std::string::npos) << b.out;
+  const nlohmann::json j = nlohmann::json::parse(read_file(viewed / "run.json"));
+  ASSERT_EQ(j["finished"], true) << "the run did not reach its cap in 4 s";
+  for (const char* file : {"minutes.csv", "pucks.csv", "robots.csv", "trajectory.csv", "puck_events.csv"})
+    EXPECT_EQ(read_file(viewed / file), read_file(ran / file)) << file;
+}
+
 TEST_F(ViewWindow, AnEditedRunSaysSoInEverythingItWrites) {
   view::LiveRun live(paper("rules", 8, 2), false, 0);
   live.advance_steps(200);

@@ -35,6 +35,8 @@ void ViewOptions::add_to(CLI::App& app) {
   app.add_option("--speed", speed, "Real-time factor to aim at while playing (default 1; 0: as fast as it goes)")
       ->type_name("X");
   app.add_flag("--stats", stats, "On exit, print frames per second and the real-time factor achieved");
+  app.add_option("--quit-after", quit_after_s, "Quit after S seconds of real time (with --stats: a measurement)")
+      ->type_name("S");
 }
 
 void ViewOptions::window_size(int& width_px, int& height_px) const {

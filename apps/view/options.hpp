@@ -19,6 +19,7 @@ struct ViewOptions {
   std::string window = "1280x800";
   double speed = 1.0;  // the real-time factor to aim at; 0: as fast as the machine goes
   bool stats = false;
+  double quit_after_s = 0.0;  // > 0: quit after this many seconds of real time (measurements, demos)
 
   void add_to(CLI::App& app);
   // The window's size from --window; throws InputError naming the option.

@@ -5,6 +5,9 @@
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -14,9 +17,13 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Below these sizes on screen a puck or a robot is drawn bigger, so that a swarm seen whole stays visible.
-constexpr double kMinPuckPx = 1.5;
-constexpr double kMinRobotPx = 3.0;
+constexpr double kMinPuckPx = 0.75;  // at least the pixel the centre is in
+constexpr double kMinRobotPx = 2.0;
 constexpr double kWallPx = 4.0;
+// Pucks up to this radius on screen are drawn by the processor into one image (their halos too): a software
+// rasteriser spends microseconds on every primitive, and 100,000 pucks seen whole are a few pixels each.
+constexpr double kSplatMaxPx = 4.0;
+constexpr double kSplatRobotPx = 6.0;  // and robots up to this radius
 
 // The snapshot's colours that render.hpp does not export (src/render/snapshot.cpp).
 constexpr Rgb kWallColour{47, 47, 47};
@@ -64,6 +71,7 @@ layout(location = 2) in vec4 a_fill;
 layout(location = 3) in vec4 a_outline;
 layout(location = 4) in float a_lift_px;
 uniform float u_radius_m, u_min_px, u_ppm;
+uniform bool u_points;
 out vec2 v_local_px;
 out vec4 v_fill;
 out vec4 v_outline;
@@ -72,7 +80,12 @@ void main() {
   float r_px = max(u_radius_m * u_ppm, u_min_px);
   float ext = r_px + 1.0;
   vec2 centre = a_centre + vec2(a_lift_px) / u_ppm;
-  gl_Position = project(centre + a_corner * ext / u_ppm);
+  if (u_points) {
+    gl_Position = project(centre);
+    gl_PointSize = 2.0 * ext;
+  } else {
+    gl_Position = project(centre + a_corner * ext / u_ppm);
+  }
   v_local_px = a_corner * ext;
   v_fill = a_fill;
   v_outline = a_outline;
@@ -86,9 +99,11 @@ in vec4 v_fill;
 in vec4 v_outline;
 flat in float v_r_px;
 uniform float u_outline_px;
+uniform bool u_points;
 out vec4 o_colour;
 void main() {
-  float d = length(v_local_px);
+  // A point's coordinate runs over its square; its y goes down, which a disc does not mind.
+  float d = u_points ? length((gl_PointCoord * 2.0 - 1.0) * (v_r_px + 1.0)) : length(v_local_px);
   if (d > v_r_px) discard;
   vec4 c = d > v_r_px - u_outline_px ? v_outline : v_fill;
   if (c.a == 0.0) discard;
@@ -106,21 +121,32 @@ layout(location = 2) in vec2 a_heading;
 layout(location = 3) in float a_flags;
 uniform vec4 u_geom;  // R, r_puck, scoop reach, gripper half gap
 uniform float u_ppm, u_min_px;
+uniform bool u_points;
 out vec2 v_local_m;
 flat out float v_k;
 flat out float v_flags;
+flat out vec2 v_heading;
 void main() {
   float R = u_geom.x, rp = u_geom.y, gx = u_geom.z, hg = u_geom.w;
   float k = max(1.0, u_min_px / (R * u_ppm));
   float m = 3.0 / (u_ppm * k);
+  v_k = k;
+  v_flags = a_flags;
+  v_heading = a_heading;
+  if (u_points) {
+    // One point per robot, a square around its centre wide enough for the gripper in any direction.
+    float reach = gx + 0.8 * rp + m;
+    gl_Position = project(a_centre);
+    gl_PointSize = 2.0 * reach * k * u_ppm;
+    v_local_m = vec2(0.0);
+    return;
+  }
   vec2 lo = vec2(-R - m, -max(R, hg) - m), hi = vec2(gx + 0.8 * rp + m, max(R, hg) + m);
   vec2 local = mix(lo, hi, a_corner * 0.5 + 0.5);
   vec2 world = a_centre + k * vec2(a_heading.x * local.x - a_heading.y * local.y,
                                    a_heading.y * local.x + a_heading.x * local.y);
   gl_Position = project(world);
   v_local_m = local;
-  v_k = k;
-  v_flags = a_flags;
 }
 )";
 
@@ -128,8 +154,10 @@ constexpr const char* kRobotFragment = R"(
 in vec2 v_local_m;
 flat in float v_k;
 flat in float v_flags;
+flat in vec2 v_heading;
 uniform vec4 u_geom;
 uniform float u_ppm;
+uniform bool u_points;
 uniform vec3 u_body, u_outline, u_gripper, u_puck, u_puck_outline;
 out vec4 o_colour;
 float segment(vec2 p, vec2 a, vec2 b) {
@@ -141,6 +169,11 @@ void main() {
   float R = u_geom.x, rp = u_geom.y, gx = u_geom.z, hg = u_geom.w;
   float px = 1.0 / (u_ppm * v_k);
   vec2 p = v_local_m;
+  if (u_points) {
+    float m = 3.0 / (u_ppm * v_k);
+    vec2 q = (gl_PointCoord * 2.0 - 1.0) * vec2(1.0, -1.0) * (gx + 0.8 * rp + m);  // y up, as the arena
+    p = vec2(v_heading.x * q.x + v_heading.y * q.y, -v_heading.y * q.x + v_heading.x * q.y);
+  }
   float arm = 0.8 * rp;
   float du = p.x >= gx ? min(segment(p, vec2(gx, hg), vec2(gx + arm, hg)), segment(p, vec2(gx, -hg), vec2(gx + arm, -hg)))
                        : abs(length(p - vec2(gx, 0.0)) - hg);
@@ -181,6 +214,50 @@ uniform vec3 u_colour;
 out vec4 o_colour;
 void main() { o_colour = vec4(u_colour, v_alpha); }
 )";
+
+// The processor's image of the small pucks, one texel per pixel of the viewport.
+constexpr const char* kImageVertex = R"(
+layout(location = 0) in vec2 a_corner;
+uniform vec4 u_rect;  // the viewport in clip coordinates: x0, y0, x1, y1
+out vec2 v_uv;
+void main() {
+  vec2 t = a_corner * 0.5 + 0.5;
+  gl_Position = vec4(mix(u_rect.xy, u_rect.zw, t), 0.0, 1.0);
+  v_uv = vec2(t.x, 1.0 - t.y);  // the image's first row is the viewport's top
+}
+)";
+
+constexpr const char* kImageFragment = R"(
+in vec2 v_uv;
+uniform sampler2D u_image;
+out vec4 o_colour;
+void main() {
+  vec4 c = texture(u_image, v_uv);
+  if (c.a == 0.0) discard;
+  o_colour = c;
+}
+)";
+
+// A disc into the image (pixels y down), by the rule the disc shader follows: a pixel whose centre lies
+// within the radius, in the outline's colour when within `outline_px` of the rim.
+void splat(std::vector<std::uint32_t>& image, int w, int h, double cx, double cy, double r, std::uint32_t fill,
+           std::uint32_t edge, double outline_px) {
+  const int x0 = std::max(0, static_cast<int>(std::floor(cx - r))), x1 = std::min(w - 1, static_cast<int>(cx + r));
+  const int y0 = std::max(0, static_cast<int>(std::floor(cy - r))), y1 = std::min(h - 1, static_cast<int>(cy + r));
+  const double r2 = r * r, inner = std::max(0.0, r - outline_px), inner2 = inner * inner;
+  for (int y = y0; y <= y1; ++y) {
+    const double dy = y + 0.5 - cy;
+    std::uint32_t* row = image.data() + static_cast<std::size_t>(y) * w;
+    for (int x = x0; x <= x1; ++x) {
+      const double dx = x + 0.5 - cx, d2 = dx * dx + dy * dy;
+      if (d2 <= r2) row[x] = d2 > inner2 ? edge : fill;
+    }
+  }
+}
+
+std::uint32_t packed(Rgb c) {
+  return std::uint32_t{c.r} | (std::uint32_t{c.g} << 8) | (std::uint32_t{c.b} << 16) | 0xff000000u;
+}
 
 constexpr const char* kSolidVertex = R"(
 layout(location = 0) in vec2 a_position;
@@ -269,6 +346,15 @@ ArenaRenderer::ArenaRenderer() {
   robot_.id = link(kRobotVertex, kRobotFragment, "robot", true);
   trail_.id = link(kTrailVertex, kTrailFragment, "trail", true);
   solid_.id = link(kSolidVertex, kSolidFragment, "solid", true);
+  image_.id = link(kImageVertex, kImageFragment, "image", false);
+  image_rect_ = glGetUniformLocation(image_.id, "u_rect");
+  image_tex_ = glGetUniformLocation(image_.id, "u_image");
+  glGenTextures(1, &image_tex_id_);
+  glBindTexture(GL_TEXTURE_2D, image_tex_id_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   for (Program* p : {&disc_, &robot_, &trail_, &solid_}) {
     p->scale = glGetUniformLocation(p->id, "u_scale");
     p->offset = glGetUniformLocation(p->id, "u_offset");
@@ -277,6 +363,11 @@ ArenaRenderer::ArenaRenderer() {
   disc_min_px_ = glGetUniformLocation(disc_.id, "u_min_px");
   disc_outline_px_ = glGetUniformLocation(disc_.id, "u_outline_px");
   disc_ppm_ = glGetUniformLocation(disc_.id, "u_ppm");
+  disc_points_ = glGetUniformLocation(disc_.id, "u_points");
+  robot_points_ = glGetUniformLocation(robot_.id, "u_points");
+  GLfloat range[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_POINT_SIZE_RANGE, range);
+  max_point_px_ = range[1];
   robot_geom_ = glGetUniformLocation(robot_.id, "u_geom");
   robot_ppm_ = glGetUniformLocation(robot_.id, "u_ppm");
   robot_min_px_ = glGetUniformLocation(robot_.id, "u_min_px");
@@ -341,7 +432,8 @@ ArenaRenderer::~ArenaRenderer() {
   for (GLuint b : {quad_vbo_, disc_vbo_, robot_vbo_, trail_tbo_, solid_vbo_}) glDeleteBuffers(1, &b);
   for (GLuint a : {disc_vao_, robot_vao_, trail_vao_, solid_vao_}) glDeleteVertexArrays(1, &a);
   glDeleteTextures(1, &trail_tex_id_);
-  for (Program* p : {&disc_, &robot_, &trail_, &solid_}) glDeleteProgram(p->id);
+  glDeleteTextures(1, &image_tex_id_);
+  for (Program* p : {&disc_, &robot_, &trail_, &solid_, &image_}) glDeleteProgram(p->id);
 }
 
 void ArenaRenderer::upload(GLuint buffer, const void* data, std::size_t bytes, std::size_t& capacity) {
@@ -372,6 +464,7 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
+  glEnable(GL_PROGRAM_POINT_SIZE);
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 
@@ -387,6 +480,16 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   };
   (void)solid;
 
+  static const bool prof = std::getenv("VPROF") != nullptr;
+  auto tick = [&](const char* what) {
+    if (!prof) return;
+    static auto last = std::chrono::steady_clock::now();
+    glFinish();
+    auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(now - last).count());
+    last = now;
+  };
+  tick("start");
   // The floor.
   rect(tris, 0.0, 0.0, W, H, rgba(kFloorColour));
   draw_solid(tris);
@@ -422,66 +525,133 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   }
 
   // Halos and pucks through the disc program.
+  // A disc is one point when the driver draws points that big: a point costs a software rasteriser (Mesa's
+  // llvmpipe) a fraction of the two triangles of a quad, and 100,000 pucks are mostly a few pixels wide.
   auto draw_discs = [&](const std::vector<DiscInstance>& d, double radius_m, double min_px, double outline_px) {
     if (d.empty()) return;
     use(disc_);
+    const double size_px = 2.0 * (std::max(radius_m * ppm, min_px) + 1.0);
+    const bool points = size_px <= max_point_px_;
+    glUniform1i(disc_points_, points ? 1 : 0);
     glUniform1f(disc_radius_, static_cast<float>(radius_m));
     glUniform1f(disc_min_px_, static_cast<float>(min_px));
     glUniform1f(disc_ppm_, static_cast<float>(ppm));
     glUniform1f(disc_outline_px_, static_cast<float>(outline_px));
     upload(disc_vbo_, d.data(), d.size() * sizeof(DiscInstance), disc_capacity_);
     glBindVertexArray(disc_vao_);
-    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(d.size()));
+    if (points)
+      glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(d.size()));
+    else
+      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(d.size()));
   };
-  std::vector<DiscInstance> discs;
-  discs.reserve(pucks.floor.size());
-  if (options.halos) {
-    for (const PuckDraw& d : pucks.floor) {
-      if (d.colour < 0) continue;
-      const Rgba8 c = rgba(halo_colour(d.colour));
-      discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), c, c, 0.0f});
-    }
-    draw_discs(discs, 0.5 * s.measure.cluster_distance_m, 0.0, 0.0);
-  }
-
-  if (options.trails && trails != nullptr && trails->filled >= 2 && trails->robots > 0) {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    use(trail_);
-    glBindBuffer(GL_TEXTURE_BUFFER, trail_tbo_);
-    const std::size_t bytes = trails->xy.size() * sizeof(float);
-    if (bytes != trail_capacity_) {
-      glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(bytes), trails->xy.data(), GL_STREAM_DRAW);
-      trail_capacity_ = bytes;
-    } else {
-      glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), trails->xy.data());
-    }
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_BUFFER, trail_tex_id_);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, trail_tbo_);
-    glUniform1i(trail_tex_, 0);
-    glUniform1i(trail_robots_, trails->robots);
-    glUniform1i(trail_slots_, trails->slots);
-    glUniform1i(trail_head_, trails->head);
-    glUniform1i(trail_count_, trails->filled);
-    set_rgb(glGetUniformLocation(trail_.id, "u_colour"), kTrailColour);
-    glBindVertexArray(trail_vao_);
-    glDrawArrays(GL_LINES, 0, 2 * (trails->filled - 1) * trails->robots);
-    glDisable(GL_BLEND);
-  }
-
-  // Floor pucks: a stack's coins lifted by 2.5 px each, as in the snapshots.
-  discs.clear();
+  // Only what can be seen is sent: at a close zoom most of a big arena is off screen.
+  const double x_lo = view.x_m(view.viewport_x), x_hi = view.x_m(view.viewport_x + view.viewport_w);
+  const double y_hi = view.y_m(view.viewport_y), y_lo = view.y_m(view.viewport_y + view.viewport_h);
+  auto visible = [&](double x, double y, double margin_m) {
+    return x >= x_lo - margin_m && x <= x_hi + margin_m && y >= y_lo - margin_m && y <= y_hi + margin_m;
+  };
+  const double puck_margin = s.measure.cluster_distance_m + 20.0 * px;
   const double rp = s.pucks.radius_m;
-  for (const PuckDraw& d : pucks.floor) {
-    const Rgb fill = puck_colour(d.colour);
-    const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
-    discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), rgba(fill), rgba(edge),
-                     static_cast<float>(kStackLiftPx * d.lift)});
-  }
-  const double puck_px = rp * ppm;
-  draw_discs(discs, rp, kMinPuckPx, puck_px >= 3.0 ? 1.0 : 0.0);
+  const double puck_px = std::max(rp * ppm, kMinPuckPx);
+  std::vector<DiscInstance> discs;
+  // The processor's image over the viewport, one texel a pixel (its clear texels discarded).
+  auto draw_image = [&](int iw, int ih) {
+    glUseProgram(image_.id);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, image_tex_id_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    if (iw != image_w_ || ih != image_h_) {
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, iw, ih, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+      image_w_ = iw;
+      image_h_ = ih;
+    } else {
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, iw, ih, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+    }
+    glUniform1i(image_tex_, 0);
+    glUniform4f(image_rect_, static_cast<float>(2.0 * vx / fb_w - 1.0), static_cast<float>(2.0 * vy_gl / fb_h - 1.0),
+                static_cast<float>(2.0 * (vx + vw) / fb_w - 1.0), static_cast<float>(2.0 * (vy_gl + vh) / fb_h - 1.0));
+    glBindVertexArray(disc_vao_);  // its first attribute is the quad's corners
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  };
+  auto draw_trails = [&]() {
+    if (options.trails && trails != nullptr && trails->filled >= 2 && trails->robots > 0) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      use(trail_);
+      glBindBuffer(GL_TEXTURE_BUFFER, trail_tbo_);
+      const std::size_t bytes = trails->xy.size() * sizeof(float);
+      if (bytes != trail_capacity_) {
+        glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(bytes), trails->xy.data(), GL_STREAM_DRAW);
+        trail_capacity_ = bytes;
+      } else {
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), trails->xy.data());
+      }
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_BUFFER, trail_tex_id_);
+      glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, trail_tbo_);
+      glUniform1i(trail_tex_, 0);
+      glUniform1i(trail_robots_, trails->robots);
+      glUniform1i(trail_slots_, trails->slots);
+      glUniform1i(trail_head_, trails->head);
+      glUniform1i(trail_count_, trails->filled);
+      set_rgb(glGetUniformLocation(trail_.id, "u_colour"), kTrailColour);
+      glBindVertexArray(trail_vao_);
+      glDrawArrays(GL_LINES, 0, 2 * (trails->filled - 1) * trails->robots);
+      glDisable(GL_BLEND);
+    }
 
+  };
+  if (puck_px <= kSplatMaxPx) {
+    // Far out: the halos and pucks into one image by the processor, then the trails over them.
+    const int iw = vw, ih = vh;
+    pixels_.assign(static_cast<std::size_t>(iw) * ih, 0u);
+    const double ox_px = view.viewport_x, oy_px = view.viewport_y;
+    if (options.halos) {
+      const double halo_px = 0.5 * s.measure.cluster_distance_m * ppm;
+      for (const PuckDraw& d : pucks.floor) {
+        if (d.colour < 0 || !visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
+        const std::uint32_t c = packed(halo_colour(d.colour));
+        splat(pixels_, iw, ih, view.x_px(w.puck_x[d.puck]) - ox_px, view.y_px(w.puck_y[d.puck]) - oy_px, halo_px, c, c, 0.0);
+      }
+    }
+    for (const PuckDraw& d : pucks.floor) {
+      if (!visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
+      const Rgb fill = puck_colour(d.colour);
+      const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+      const double lift = kStackLiftPx * d.lift;
+      splat(pixels_, iw, ih, view.x_px(w.puck_x[d.puck]) - ox_px + lift, view.y_px(w.puck_y[d.puck]) - oy_px - lift,
+            puck_px, packed(fill), packed(edge), puck_px >= 3.0 ? 1.0 : 0.0);
+    }
+    draw_image(iw, ih);
+    tick("splat");
+    draw_trails();
+    tick("trails");
+  } else {
+    discs.reserve(pucks.floor.size());
+    if (options.halos) {
+      for (const PuckDraw& d : pucks.floor) {
+        if (d.colour < 0 || !visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
+        const Rgba8 c = rgba(halo_colour(d.colour));
+        discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), c, c, 0.0f});
+      }
+      draw_discs(discs, 0.5 * s.measure.cluster_distance_m, 0.0, 0.0);
+    }
+    tick("halos");
+    draw_trails();
+    tick("trails");
+    // Floor pucks: a stack's coins lifted by 2.5 px each, as in the snapshots.
+    discs.clear();
+    for (const PuckDraw& d : pucks.floor) {
+      if (!visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
+      const Rgb fill = puck_colour(d.colour);
+      const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+      discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), rgba(fill),
+                       rgba(edge), static_cast<float>(kStackLiftPx * d.lift)});
+    }
+    draw_discs(discs, rp, kMinPuckPx, puck_px >= 3.0 ? 1.0 : 0.0);
+  }
+
+  tick("pucks");
   // Walls outside the floor, so that the floor is exactly the arena.
   tris.clear();
   const double t = kWallPx * px;
@@ -513,14 +683,54 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     draw_solid(tris);
   }
 
+  tick("walls");
   // Robots.
   std::vector<RobotInstance> robots;
   robots.reserve(w.robots.size());
+  const double robot_k = std::max(1.0, kMinRobotPx / (s.robots.radius_m * ppm));
+  const double robot_reach = robot_k * (w.derived.scoop_reach_m + 0.8 * rp) + 3.0 * px;
+  const double robot_px = robot_k * s.robots.radius_m * ppm;
+  if (robot_px <= kSplatRobotPx) {
+    // Far out: every robot into an image by the processor, its parts as the robot shader draws them.
+    const int iw = vw, ih = vh;
+    pixels_.assign(static_cast<std::size_t>(iw) * ih, 0u);
+    const double scale = robot_k * ppm;  // pixels per metre of the robot's own geometry
+    const double g = w.derived.scoop_reach_m * scale, hg = (rp + 0.0025) * scale, arm = 0.8 * rp * scale;
+    const std::uint32_t body = packed(kRobotColour), outline = packed(kRobotOutline), grip = packed(kGripperColour);
+    auto plot = [&](double x, double y, std::uint32_t c) {
+      const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+      if (ix >= 0 && iy >= 0 && ix < iw && iy < ih) pixels_[static_cast<std::size_t>(iy) * iw + ix] = c;
+    };
+    for (const Robot& r : w.robots) {
+      if (!visible(r.x_m, r.y_m, robot_reach)) continue;
+      const double cx = view.x_px(r.x_m) - view.viewport_x, cy = view.y_px(r.y_m) - view.viewport_y;
+      const double ux = r.cos_theta, uy = -r.sin_theta, nx = -uy, ny = ux;  // forward and left, y down
+      // The body's outline band of 1.6 px, thinner on a tiny robot so that its body still shows.
+      const double band = std::min(1.6, 0.3 * robot_px);
+      splat(pixels_, iw, ih, cx, cy, robot_px + 0.5 * band, body, outline, band);
+      for (double d = 0.3 * robot_px; d <= 0.92 * robot_px; d += 0.5) plot(cx + ux * d, cy + uy * d, outline);
+      const double gx = cx + ux * g, gy = cy + uy * g;
+      if (r.held_puck >= 0)
+        splat(pixels_, iw, ih, gx, gy, rp * scale, packed(kSingletonColour), packed(kSingletonOutline),
+              rp * scale >= 3.0 ? 1.0 : 0.0);
+      for (double d = 0.0; d <= arm; d += 0.5)
+        for (double side : {1.0, -1.0}) plot(gx + ux * d + nx * hg * side, gy + uy * d + ny * hg * side, grip);
+      const double steps = std::max(4.0, std::numbers::pi * hg / 0.5);
+      for (double k = 0; k <= steps; ++k) {
+        const double a = 0.5 * std::numbers::pi + std::numbers::pi * k / steps;  // the half ring behind g
+        plot(gx + (ux * std::cos(a) + nx * std::sin(a)) * hg, gy + (uy * std::cos(a) + ny * std::sin(a)) * hg, grip);
+      }
+    }
+    draw_image(iw, ih);
+  }
   for (const Robot& r : w.robots)
-    robots.push_back({static_cast<float>(r.x_m), static_cast<float>(r.y_m), static_cast<float>(r.cos_theta),
-                      static_cast<float>(r.sin_theta), r.held_puck >= 0 ? 1.0f : 0.0f});
+    if (robot_px > kSplatRobotPx && visible(r.x_m, r.y_m, robot_reach))
+      robots.push_back({static_cast<float>(r.x_m), static_cast<float>(r.y_m), static_cast<float>(r.cos_theta),
+                        static_cast<float>(r.sin_theta), r.held_puck >= 0 ? 1.0f : 0.0f});
   if (!robots.empty()) {
     use(robot_);
+    const bool points = 2.0 * robot_reach * ppm <= max_point_px_;
+    glUniform1i(robot_points_, points ? 1 : 0);
     glUniform4f(robot_geom_, static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
                 static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + 0.0025));
     glUniform1f(robot_ppm_, static_cast<float>(ppm));
@@ -532,9 +742,13 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     set_rgb(glGetUniformLocation(robot_.id, "u_puck_outline"), kSingletonOutline);
     upload(robot_vbo_, robots.data(), robots.size() * sizeof(RobotInstance), robot_capacity_);
     glBindVertexArray(robot_vao_);
-    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(robots.size()));
+    if (points)
+      glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(robots.size()));
+    else
+      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(robots.size()));
   }
 
+  tick("robots");
   // The selected robot's ring.
   if (options.selected >= 0 && options.selected < static_cast<int>(w.robots.size())) {
     const Robot& r = w.robots[options.selected];

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,9 +49,15 @@ class ArenaRenderer {
   };
   void upload(GLuint buffer, const void* data, std::size_t bytes, std::size_t& capacity);
 
-  Program disc_, robot_, trail_, solid_;
+  Program disc_, robot_, trail_, solid_, image_;
+  GLint image_rect_ = -1, image_tex_ = -1;
+  GLuint image_tex_id_ = 0;
+  int image_w_ = 0, image_h_ = 0;
+  std::vector<std::uint32_t> pixels_;
   GLint disc_radius_ = -1, disc_min_px_ = -1, disc_outline_px_ = -1, disc_ppm_ = -1;
   GLint robot_geom_ = -1, robot_ppm_ = -1, robot_min_px_ = -1;
+  GLint disc_points_ = -1, robot_points_ = -1;
+  float max_point_px_ = 1.0f;
   GLint trail_robots_ = -1, trail_slots_ = -1, trail_head_ = -1, trail_count_ = -1, trail_tex_ = -1;
   GLuint quad_vbo_ = 0;
   GLuint disc_vao_ = 0, disc_vbo_ = 0;

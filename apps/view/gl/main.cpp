@@ -36,6 +36,8 @@ Prepared prepare(const ViewOptions& o) {
   if (!std::isfinite(o.speed) || o.speed < 0.0 || o.speed > 1e6)
     throw InputError(Problem{"--speed", "", fmt::format("{}", o.speed),
                              "a real-time factor in [0, 1000000] (0: as fast as it goes)"});
+  if (!std::isfinite(o.quit_after_s) || o.quit_after_s < 0.0 || o.quit_after_s > 1e7)
+    throw InputError(Problem{"--quit-after", "", fmt::format("{}", o.quit_after_s), "seconds in [0, 10000000]"});
   int robots = 0, pucks = 0;
   if (!o.replay_dir.empty()) {
     p.recording = std::make_unique<Recording>(o.replay_dir);

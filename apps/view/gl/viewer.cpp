@@ -29,7 +29,6 @@ namespace fs = std::filesystem;
 
 constexpr float kPanelWidthPx = 410.0f;
 constexpr float kStatusHeightPx = 26.0f;
-constexpr double kInteractiveBudgetS = 0.040;  // stepping per frame, at most, when the clock asks for more
 constexpr double kMaxSpeedBudgetS = 0.030;     // stepping per frame at "as fast as it goes"
 constexpr double kSpeeds[] = {0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 0};
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
@@ -101,12 +100,123 @@ Viewer::Viewer(Prepared prepared, GLFWwindow* window) : prep_(std::move(prepared
   // Interactively the run plays from the start; a script starts paused and says when to play.
   playing_ = !prep_.scripted;
   start_wall_s_ = wall_now();
+  if (live_ && !prep_.scripted) worker_ = std::thread([this] { sim_loop(); });
 }
 
-Viewer::~Viewer() = default;
+Viewer::~Viewer() { stop_simulation(); }
 
-const Scenario& Viewer::scenario() const { return live_ ? live_->scenario() : prep_.recording->scenario(); }
-const World& Viewer::world() const { return live_ ? live_->world() : replay_world_; }
+void Viewer::stop_simulation() {
+  stop_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+const Scenario& Viewer::scenario() const { return live_ ? live_scenario_ : prep_.recording->scenario(); }
+const World& Viewer::world() const { return live_ ? shown_.world : replay_world_; }
+
+void Viewer::publish(Shown& into) const {
+  const World& w = live_->world();
+  World& d = into.world;
+  d.step = w.step;
+  d.time_s = w.time_s;
+  d.derived = w.derived;
+  d.counters = w.counters;
+  d.puck_x = w.puck_x;
+  d.puck_y = w.puck_y;
+  d.puck_holder = w.puck_holder;
+  d.puck_grid = w.puck_grid;
+  d.robot_grid = w.robot_grid;
+  d.robots.resize(w.robots.size());
+  for (std::size_t i = 0; i < w.robots.size(); ++i) {
+    const Robot& r = w.robots[i];
+    Robot& c = d.robots[i];
+    c.x_m = r.x_m;
+    c.y_m = r.y_m;
+    c.theta_rad = r.theta_rad;
+    c.cos_theta = r.cos_theta;
+    c.sin_theta = r.sin_theta;
+    c.v_mps = r.v_mps;
+    c.omega_radps = r.omega_radps;
+    c.held_puck = r.held_puck;
+    c.backup_steps_left = r.backup_steps_left;
+    c.backup_ended = r.backup_ended;
+    c.command = r.command;
+    c.readings = r.readings;
+  }
+  into.minutes = live_->minutes();
+  into.trails = live_->trails();
+  into.finished = live_->finished();
+  into.single_cluster_minute = live_->minutes_to_single_cluster();
+  into.edits = live_->edits().size();
+  into.first_edit_s = live_->edits().empty() ? 0.0 : live_->edits().front().time_s;
+  const int sel = live_->network_history().robot >= 0 ? live_->network_history().robot : followed_.load();
+  into.selected = sel >= 0 && sel < static_cast<int>(w.robots.size()) ? sel : -1;
+  if (into.selected >= 0) {
+    const ControllerState st = w.robots[into.selected].controller->state();
+    into.behaviour = std::string(st.behaviour);
+    into.goal_sector = st.goal_sector;
+    into.winner = st.winner;
+    into.obstacle_epitope = st.obstacle_epitope;
+    into.goal_epitope = st.goal_epitope;
+    into.antibody_level.assign(st.antibody_level.begin(), st.antibody_level.end());
+    into.antibody_concentration.assign(st.antibody_concentration.begin(), st.antibody_concentration.end());
+    into.history = live_->network_history();
+    into.touching = w.robots[into.selected].held_puck >= 0 && microswitch(live_scenario_, w, into.selected);
+  }
+}
+
+template <typename F>
+void Viewer::with_run(F&& f) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  f(*live_);
+  publish(shown_);
+  std::lock_guard<std::mutex> p(publish_mutex_);
+  fresh_ = false;  // what the simulation thread published before this is older
+  scene_dirty_ = true;
+}
+
+// The simulation thread: steps at the speed asked (or as fast as it goes), in batches of about 10 ms under the
+// lock, and hands the window a copy of the world whenever the window has taken the previous one.
+void Viewer::sim_loop() {
+  double last = wall_now(), owed = 0.0;
+  std::int64_t published = -1;
+  while (!stop_) {
+    bool idle = true;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (playing_ && live_->finished()) playing_ = false;
+      const double now = wall_now();
+      if (playing_) {
+        const double speed = speed_, dt = live_scenario_.motion.dt_s;
+        // Owed steps, at most a quarter second's worth: a slow machine falls behind rather than running away.
+        if (speed > 0.0) owed = std::min(owed + speed * (now - last) / dt, 1.0 + speed * 0.25 / dt);
+        const double t0 = wall_now();
+        while ((speed == 0.0 || owed >= 1.0) && !live_->finished()) {
+          live_->step_once();
+          owed -= speed > 0.0 ? 1.0 : 0.0;
+          if (wall_now() - t0 > 0.010) break;
+        }
+        idle = speed > 0.0 && owed < 1.0;
+      } else {
+        owed = 0.0;
+      }
+      last = now;
+      // The window has taken the last copy, and the world has moved since: a new copy.
+      if (want_publish_ && live_->world().step != published) {
+        std::lock_guard<std::mutex> p(publish_mutex_);
+        publish(pending_);
+        fresh_ = true;
+        want_publish_ = false;
+        published = live_->world().step;
+      }
+    }
+    if (!playing_)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    else if (idle)
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    else
+      std::this_thread::yield();
+  }
+}
 int Viewer::robot_count() const { return static_cast<int>(world().robots.size()); }
 
 void Viewer::new_run(const Scenario& s) {
@@ -119,9 +229,13 @@ void Viewer::new_run(const Scenario& s) {
       trajectory_steps = static_cast<int>(steps);
   }
   const int keep = selected_;
-  if (live_) live_->follow_network(-1);
-  live_ = std::make_unique<LiveRun>(s, !prep_.options.out_dir.empty(), trajectory_steps);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    live_ = std::make_unique<LiveRun>(s, !prep_.options.out_dir.empty(), trajectory_steps);
+    live_scenario_ = s;
+  }
   selected_ = -1;
+  followed_ = -1;
   select(keep < s.robots.count ? keep : -1);
   step_debt_ = 0.0;
   scene_dirty_ = true;
@@ -138,7 +252,8 @@ void Viewer::set_replay_frame(int frame) {
 void Viewer::select(int robot) {
   if (robot < 0 || robot >= robot_count()) robot = -1;
   selected_ = robot;
-  if (live_) live_->follow_network(robot);
+  followed_ = robot;
+  if (live_) with_run([robot](LiveRun& run) { run.follow_network(robot); });
 }
 
 void Viewer::notify(const std::string& message) {
@@ -148,10 +263,12 @@ void Viewer::notify(const std::string& message) {
 
 void Viewer::step_by(int kind, long count) {
   if (live_) {
-    if (kind == 0) live_->advance_steps(count);
-    if (kind == 1) live_->advance_decisions(static_cast<int>(count));
-    if (kind == 2) live_->advance_minutes(static_cast<int>(count));
-    if (live_->finished()) notify("the run has ended: one cluster, or the minute cap");
+    with_run([&](LiveRun& run) {
+      if (kind == 0) run.advance_steps(count);
+      if (kind == 1) run.advance_decisions(static_cast<int>(count));
+      if (kind == 2) run.advance_minutes(static_cast<int>(count));
+    });
+    if (shown_.finished) notify("the run has ended: one cluster, or the minute cap");
   } else {
     const Recording& rec = *prep_.recording;
     if (kind == 2) {
@@ -168,6 +285,7 @@ int Viewer::run() {
   double last = prep_.scripted ? 0.0 : glfwGetTime();
   while (!quit_ && !glfwWindowShouldClose(window_)) {
     glfwPollEvents();
+    if (prep_.options.quit_after_s > 0.0 && wall_now() - start_wall_s_ >= prep_.options.quit_after_s) break;
     double dt = 0.0;
     if (prep_.scripted) {
       dt = kScriptFrameS;
@@ -193,69 +311,50 @@ int Viewer::run() {
     frame();
     ++total_frames_;
   }
+  stop_simulation();
   if (prep_.options.stats) {
     const double wall = wall_now() - start_wall_s_;
-    fmt::print("frames={} wall_s={:.2f} fps={:.1f} simulated_s={:.2f} playing_wall_s={:.2f} real_time_factor={:.2f}\n",
-               total_frames_, wall, static_cast<double>(total_frames_) / std::max(wall, 1e-9), total_play_sim_s_, total_play_wall_s_,
-               total_play_sim_s_ / std::max(total_play_wall_s_, 1e-9));
+    // The factor over the time the simulation moved: from the first frame to the last one that showed progress.
+    const double moving = std::max(last_advance_wall_s_ - start_wall_s_, 1e-9);
+    fmt::print("frames={} wall_s={:.2f} fps={:.1f} simulated_s={:.2f} moving_wall_s={:.2f} real_time_factor={:.2f}\n",
+               total_frames_, wall, static_cast<double>(total_frames_) / std::max(wall, 1e-9), total_play_sim_s_,
+               moving, total_play_sim_s_ / moving);
   }
   return exit_status_;
 }
 
 void Viewer::advance(double wall_dt_s) {
   const double t0 = wall_now();
-  double simulated = 0.0;
-  if (playing_ && live_) {
-    if (live_->finished()) {
+  if (playing_ && live_ && prep_.scripted) {
+    // A script steps in the frame loop: its play is so many steps per frame of its clock, the same everywhere.
+    if (shown_.finished) {
       playing_ = false;
-      notify("the run has ended: one cluster, or the minute cap");
     } else {
-      const double dt = scenario().motion.dt_s;
-      const std::int64_t step0 = live_->world().step;
-      if (speed_ > 0.0) {
-        step_debt_ += speed_ * wall_dt_s / dt;
-        const auto owed = static_cast<std::int64_t>(std::floor(step_debt_));
-        step_debt_ -= static_cast<double>(owed);
-        for (std::int64_t k = 0; k < owed && !live_->finished(); ++k) {
-          live_->step_once();
-          // Interactively, a frame never waits for more stepping than its budget: the factor achieved drops.
-          if (!prep_.scripted && (k & 7) == 7 && wall_now() - t0 > kInteractiveBudgetS) {
-            step_debt_ = 0.0;
-            break;
-          }
+      const double speed = speed_;
+      with_run([&](LiveRun& run) {
+        const double dt = run.scenario().motion.dt_s;
+        if (speed > 0.0) {
+          step_debt_ += speed * wall_dt_s / dt;
+          const auto owed = static_cast<std::int64_t>(std::floor(step_debt_));
+          step_debt_ -= static_cast<double>(owed);
+          run.advance_steps(owed);
+        } else {
+          while (!run.finished() && wall_now() - t0 < kMaxSpeedBudgetS) run.step_once();
         }
-      } else {
-        while (!live_->finished() && wall_now() - t0 < kMaxSpeedBudgetS) live_->step_once();
-      }
-      simulated = static_cast<double>(live_->world().step - step0) * dt;
-      if (simulated > 0.0) scene_dirty_ = true;
+      });
     }
-  } else if (playing_) {
+  } else if (playing_ && !live_) {
     const Recording& rec = *prep_.recording;
     if (replay_frame_ >= rec.frames() - 1) {
       playing_ = false;
     } else {
       const double before = rec.frame_time_s(replay_frame_);
-      step_debt_ += (speed_ > 0.0 ? speed_ : 1000.0) * wall_dt_s / rec.period_s();
+      step_debt_ += (speed_ > 0.0 ? speed_.load() : 1000.0) * wall_dt_s / rec.period_s();
       const int owed = static_cast<int>(std::floor(step_debt_));
       step_debt_ -= owed;
       if (owed > 0) set_replay_frame(replay_frame_ + owed);
-      simulated = rec.frame_time_s(replay_frame_) - before;
+      (void)before;
     }
-  }
-  if (playing_ || simulated > 0.0) {
-    total_play_wall_s_ += wall_dt_s;
-    total_play_sim_s_ += simulated;
-  }
-  // The rates shown: over the last half second of frames.
-  rate_window_s_ += wall_dt_s;
-  rate_sim_s_ += simulated;
-  ++rate_frames_;
-  if (rate_window_s_ >= 0.5) {
-    fps_ = rate_frames_ / rate_window_s_;
-    rtf_ = rate_sim_s_ / rate_window_s_;
-    rate_window_s_ = rate_sim_s_ = 0.0;
-    rate_frames_ = 0;
   }
 }
 
@@ -276,10 +375,12 @@ void Viewer::run_script() {
       case ActionKind::kDragRobot:
       case ActionKind::kDragPuck:
         try {
-          if (a.kind == ActionKind::kDragRobot)
-            live_->move_robot(a.index, a.x_m, a.y_m);
-          else
-            live_->move_puck(a.index, a.x_m, a.y_m);
+          with_run([&](LiveRun& run) {
+            if (a.kind == ActionKind::kDragRobot)
+              run.move_robot(a.index, a.x_m, a.y_m);
+            else
+              run.move_puck(a.index, a.x_m, a.y_m);
+          });
         } catch (const InputError& e) {
           std::vector<Problem> problems = e.problems();
           for (Problem& p : problems) p.where = fmt::format("{}, line {}", prep_.options.script_file, a.line);
@@ -314,6 +415,35 @@ void Viewer::layout() {
 }
 
 void Viewer::frame() {
+  if (live_ && !prep_.scripted) {
+    std::lock_guard<std::mutex> p(publish_mutex_);
+    if (fresh_) {
+      std::swap(shown_, pending_);
+      fresh_ = false;
+      scene_dirty_ = true;
+    }
+    want_publish_ = true;
+  }
+  // The rates shown, over the last half second: frames drawn, simulated seconds per real second.
+  {
+    const double now = wall_now(), t = world().time_s;
+    static double last = now;
+    const double real_dt = now - last;
+    last = now;
+    const double simulated = std::max(0.0, t - last_shown_time_s_);
+    last_shown_time_s_ = t;
+    total_play_sim_s_ += simulated;
+    if (simulated > 0.0) last_advance_wall_s_ = now;
+    rate_window_s_ += real_dt;
+    rate_sim_s_ += simulated;
+    ++rate_frames_;
+    if (rate_window_s_ >= 0.5) {
+      fps_ = rate_frames_ / rate_window_s_;
+      rtf_ = rate_sim_s_ / rate_window_s_;
+      rate_window_s_ = rate_sim_s_ = 0.0;
+      rate_frames_ = 0;
+    }
+  }
   layout();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -333,7 +463,7 @@ void Viewer::frame() {
       // What the controller read at its last decision: the sectors that chose the action on screen.
       draw.sectors.obstacle = w.robots[selected_].readings.obstacle;
       draw.sectors.concentration = w.robots[selected_].readings.concentration;
-      draw.sectors.goal_sector = w.robots[selected_].controller->state().goal_sector;
+      draw.sectors.goal_sector = shown_.selected == selected_ ? shown_.goal_sector : 0;
     } else {
       draw.sectors.obstacle = obstacle_detectors(s, w, selected_);
       draw.sectors.concentration = concentration_detectors(s, w, selected_);
@@ -345,7 +475,7 @@ void Viewer::frame() {
   if (show_help_) help_overlay();
   ImGui::Render();
 
-  renderer_->draw(scenario(), world(), scene_, live_ ? &live_->trails() : nullptr, view_, fb_w_, fb_h_, draw);
+  renderer_->draw(scenario(), world(), scene_, live_ ? &shown_.trails : nullptr, view_, fb_w_, fb_h_, draw);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
   if (!pending_screenshot_.empty()) {
@@ -383,15 +513,15 @@ void Viewer::write_state_json(const std::string& path) {
   j["mode"] = live_ ? "live" : "replay";
   j["time_s"] = w.time_s;
   j["step"] = w.step;
-  j["playing"] = playing_;
-  j["speed"] = speed_;
-  j["edited"] = live_ && live_->edited();
+  j["playing"] = playing_.load();
+  j["speed"] = speed_.load();
+  j["edited"] = live_ && shown_.edits > 0;
   j["controller"] = s.controller;
   j["robots"] = s.robots.count;
   j["seed"] = s.seed;
   if (live_) {
-    j["finished"] = live_->finished();
-    j["minutes_recorded"] = live_->minutes().back().minute;
+    j["finished"] = shown_.finished;
+    j["minutes_recorded"] = shown_.minutes.back().minute;
   } else {
     j["replay_frame"] = replay_frame_;
   }
@@ -409,17 +539,16 @@ void Viewer::write_state_json(const std::string& path) {
     sel["y_m"] = r.y_m;
     sel["theta_rad"] = r.theta_rad;
     sel["held_puck"] = r.held_puck;
-    if (live_) {
-      const ControllerState st = r.controller->state();
-      sel["behaviour"] = std::string(st.behaviour);
+    if (live_ && shown_.selected == selected_) {
+      sel["behaviour"] = shown_.behaviour;
       sel["backup_steps_left"] = r.backup_steps_left;
-      sel["goal_sector"] = st.goal_sector;
-      sel["winner"] = st.winner;
-      sel["obstacle_epitope"] = bits(st.obstacle_epitope);
-      sel["goal_epitope"] = bits(st.goal_epitope);
-      sel["antibody_concentration"] = std::vector<double>(st.antibody_concentration.begin(), st.antibody_concentration.end());
+      sel["goal_sector"] = shown_.goal_sector;
+      sel["winner"] = shown_.winner;
+      sel["obstacle_epitope"] = bits(shown_.obstacle_epitope);
+      sel["goal_epitope"] = bits(shown_.goal_epitope);
+      sel["antibody_concentration"] = shown_.antibody_concentration;
       sel["readings_time_s"] = r.readings.time_s;
-      sel["trace_row"] = live_->network_history().last_row;
+      sel["trace_row"] = shown_.history.last_row;
     }
     j["selected"] = std::move(sel);
   } else {
@@ -508,17 +637,16 @@ void Viewer::handle_input() {
   } else if (drag_ == Drag::kRobot || drag_ == Drag::kPuck) {
     const double x = wx + drag_dx_m_, y = wy + drag_dy_m_;
     // A place that is not allowed (a wall, another robot) keeps the thing where it last was.
-    const std::string why = drag_ == Drag::kRobot ? live_->robot_place_problem(drag_index_, x, y)
-                                                  : live_->puck_place_problem(drag_index_, x, y);
-    if (!why.empty()) {
-      notify(why);
-      return;
-    }
-    if (drag_ == Drag::kRobot)
-      live_->move_robot(drag_index_, x, y);
-    else
-      live_->move_puck(drag_index_, x, y);
-    scene_dirty_ = true;
+    std::string why;
+    with_run([&](LiveRun& run) {
+      why = drag_ == Drag::kRobot ? run.robot_place_problem(drag_index_, x, y) : run.puck_place_problem(drag_index_, x, y);
+      if (!why.empty()) return;
+      if (drag_ == Drag::kRobot)
+        run.move_robot(drag_index_, x, y);
+      else
+        run.move_puck(drag_index_, x, y);
+    });
+    if (!why.empty()) notify(why);
   }
 }
 
@@ -548,7 +676,7 @@ void Viewer::key(unsigned int c) {
     case 'r': case 'R':
     case 'c': case '[': case ']':
       if (live_) {
-        const Scenario& s = live_->scenario();
+        const Scenario s = live_scenario_;
         std::string controller = s.controller;
         int robots = s.robots.count;
         std::uint64_t seed = s.seed;
@@ -611,7 +739,7 @@ void Viewer::status_bar() {
   ImGui::SameLine();
   ImGui::TextColored(playing_ ? ImVec4(0.17f, 0.63f, 0.17f, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%s",
                      playing_ ? "playing" : "paused");
-  if (live_ && live_->edited()) {
+  if (live_ && shown_.edits > 0) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.84f, 0.15f, 0.16f, 1), "EDITED");
   }
@@ -672,14 +800,14 @@ void Viewer::panel_run() {
   ImGui::Text("t = %.2f s, step %lld, minute %.0f", w.time_s, static_cast<long long>(w.step),
               std::floor(w.time_s / s.measure.record_period_s + 1e-9));
   if (live_) {
-    if (live_->finished())
+    if (shown_.finished)
       ImGui::TextColored(ImVec4(0.17f, 0.63f, 0.17f, 1), "%s",
-                         live_->minutes_to_single_cluster()
-                             ? fmt::format("one cluster at minute {}", *live_->minutes_to_single_cluster()).c_str()
+                         shown_.single_cluster_minute
+                             ? fmt::format("one cluster at minute {}", *shown_.single_cluster_minute).c_str()
                              : "the minute cap is reached");
-    if (live_->edited())
-      ImGui::TextColored(ImVec4(0.84f, 0.15f, 0.16f, 1), "EDITED: %zu edit%s since minute %d", live_->edits().size(),
-                         live_->edits().size() == 1 ? "" : "s", static_cast<int>(live_->edits().front().time_s / 60.0));
+    if (shown_.edits > 0)
+      ImGui::TextColored(ImVec4(0.84f, 0.15f, 0.16f, 1), "EDITED: %zu edit%s since minute %d", shown_.edits,
+                         shown_.edits == 1 ? "" : "s", static_cast<int>(shown_.first_edit_s / 60.0));
   }
   if (live_ && ImGui::TreeNode("New run (r, R, c, [ ])")) {
     const std::vector<std::string> names = controller_names();
@@ -691,16 +819,16 @@ void Viewer::panel_run() {
     ImGui::InputScalar("seed", ImGuiDataType_U64, &seed_choice_);
     auto start = [&](std::uint64_t seed) {
       try {
-        new_run(with_changes(live_->scenario(), names[controller_choice_], robots_choice_, seed));
+        new_run(with_changes(live_scenario_, names[controller_choice_], robots_choice_, seed));
         seed_choice_ = seed;
         notify(fmt::format("new run: {}, {} robots, seed {}", names[controller_choice_], robots_choice_, seed));
       } catch (const InputError& e) {
         notify(e.problems().front().line());
       }
     };
-    if (ImGui::Button("Reset (R: same seed)")) start(live_->scenario().seed);
+    if (ImGui::Button("Reset (r: same seed)")) start(live_scenario_.seed);
     ImGui::SameLine();
-    if (ImGui::Button("New seed")) start(live_->scenario().seed + 1);
+    if (ImGui::Button("New seed (R)")) start(live_scenario_.seed + 1);
     ImGui::SameLine();
     if (ImGui::Button("Start")) start(seed_choice_);
     ImGui::TreePop();
@@ -758,7 +886,7 @@ void Viewer::panel_robot() {
     return;
   }
   const Readings& in = r.readings;
-  const ControllerState st = r.controller->state();
+  if (shown_.selected != selected_) return;  // the simulation thread has not copied this robot's state yet
   ImGui::Text("last decision at t = %.2f s:", in.time_s);
   ImGui::Text("IR bits O1..O5");
   for (int k = 0; k < kSectors; ++k) {
@@ -767,24 +895,24 @@ void Viewer::panel_robot() {
                        in.obstacle[k] ? 1 : 0);
   }
   for (int k = 0; k < kSectors; ++k) {
-    const std::string label = fmt::format("S{}{}  D={:.3f}  N={}", k + 1, k + 1 == st.goal_sector ? " goal" : "",
+    const std::string label = fmt::format("S{}{}  D={:.3f}  N={}", k + 1, k + 1 == shown_.goal_sector ? " goal" : "",
                                           in.concentration[k], std::lround(in.concentration[k] * s.pucks.count));
     ImGui::ProgressBar(static_cast<float>(in.concentration[k]), ImVec2(-1, 0), label.c_str());
   }
-  ImGui::Text("goal sector %s   microswitch: %s%s", st.goal_sector ? fmt::format("S{}", st.goal_sector).c_str() : "none",
-              in.holding ? "holding" : "open",
-              r.held_puck >= 0 && microswitch(s, w, selected_) ? ", touching another puck" : "");
+  ImGui::Text("goal sector %s   microswitch: %s%s",
+              shown_.goal_sector ? fmt::format("S{}", shown_.goal_sector).c_str() : "none", in.holding ? "holding" : "open",
+              shown_.touching ? ", touching another puck" : "");
   if (r.backup_steps_left > 0)
     ImGui::TextColored(ImVec4(0.84f, 0.15f, 0.16f, 1), "Rule 2: backing up, %.2f s left",
                        r.backup_steps_left * s.motion.dt_s);
   else
-    ImGui::Text("behaviour: %.*s", static_cast<int>(st.behaviour.size()), st.behaviour.data());
-  if (!st.antibody_concentration.empty()) panel_network(selected_);
+    ImGui::Text("behaviour: %s", shown_.behaviour.c_str());
+  if (!shown_.antibody_concentration.empty()) panel_network(selected_);
 }
 
-void Viewer::panel_network(int robot) {
+void Viewer::panel_network(int) {
   const Scenario& s = scenario();
-  const ControllerState st = world().robots[robot].controller->state();
+  const Shown& st = shown_;
   ImGui::Separator();
   const int n = static_cast<int>(st.antibody_concentration.size());
   const std::string winner =
@@ -801,7 +929,7 @@ void Viewer::panel_network(int robot) {
     if (won) ImGui::PopStyleColor();
   }
   // The last minute of a_i, one line per antibody, the winner's thickest.
-  const NetworkHistory& h = live_->network_history();
+  const NetworkHistory& h = shown_.history;
   const ImVec2 size(ImGui::GetContentRegionAvail().x, 90.0f);
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -839,7 +967,7 @@ void Viewer::panel_plots() {
   ImGui::Separator();
   ImGui::Text("Clusters against minutes (g)");
   std::vector<float> clusters, largest;
-  const std::vector<MinuteRecord>& minutes = live_ ? live_->minutes() : prep_.recording->minutes();
+  const std::vector<MinuteRecord>& minutes = live_ ? shown_.minutes : prep_.recording->minutes();
   const double now_min = world().time_s / scenario().measure.record_period_s + 1e-9;
   for (const MinuteRecord& m : minutes) {
     if (m.minute > now_min) break;

@@ -1,8 +1,11 @@
 // The window's state and its frame: the run (live or replayed), the view, the panels, the keys, the script.
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -27,23 +30,48 @@ struct Prepared {
   int width_px = 1280, height_px = 800;
 };
 
+// What a frame shows of a live run: a copy made between steps, so that the window draws and inspects while the
+// simulation thread steps on (at 10,000 robots one step can take longer than many frames).
+struct Shown {
+  World world;  // robots without their controllers, pucks, grids, time, counters
+  std::vector<MinuteRecord> minutes;
+  Trails trails;
+  bool finished = false;
+  std::optional<int> single_cluster_minute;
+  std::size_t edits = 0;
+  double first_edit_s = 0.0;
+  // The selected robot's controller, network history and microswitch.
+  int selected = -1;
+  std::string behaviour = "idle";
+  int goal_sector = 0, winner = 0;
+  unsigned obstacle_epitope = 0, goal_epitope = 0;
+  std::vector<double> antibody_level, antibody_concentration;
+  NetworkHistory history;
+  bool touching = false;
+};
+
 class Viewer {
  public:
   Viewer(Prepared prepared, GLFWwindow* window);
   ~Viewer();
   // Runs until the window closes, `q`, or the script's end; returns the exit status.
   int run();
-  // The run on screen at the end (for --out), or null in a replay.
+  // The run on screen at the end (for --out, after run()), or null in a replay.
   const LiveRun* live_run() const { return live_.get(); }
 
  private:
-  bool live() const { return live_ != nullptr; }
   const Scenario& scenario() const;
   const World& world() const;
   int robot_count() const;
 
   void frame();
   void advance(double wall_dt_s);
+  void sim_loop();                 // the simulation thread of an interactive live run
+  void publish(Shown& into) const;  // with mutex_ held
+  void stop_simulation();
+  // Runs f(run) under the lock and shows the result at once (the window's own changes to the run).
+  template <typename F>
+  void with_run(F&& f);
   void run_script();
   void handle_input();
   void key(unsigned int c);
@@ -70,7 +98,18 @@ class Viewer {
   Prepared prep_;
   GLFWwindow* window_;
   std::unique_ptr<ArenaRenderer> renderer_;
+  // The live run: stepped by the simulation thread (interactive) or by the frame loop (a script), always under
+  // mutex_; the frame draws `shown_`.
   std::unique_ptr<LiveRun> live_;
+  Scenario live_scenario_;
+  mutable std::mutex mutex_;
+  std::thread worker_;
+  std::atomic<bool> stop_{false};
+  std::mutex publish_mutex_;
+  Shown pending_;            // the simulation thread's latest copy, under publish_mutex_
+  bool fresh_ = false;       // pending_ is newer than shown_
+  std::atomic<bool> want_publish_{true};
+  Shown shown_;
   World replay_world_;
   int replay_frame_ = 0;
   PuckScene scene_;
@@ -79,9 +118,10 @@ class Viewer {
   bool fitted_ = false;
   int fb_w_ = 0, fb_h_ = 0;
   int selected_ = -1;
+  std::atomic<int> followed_{-1};  // the robot whose controller the copies take (selected_, for the other thread)
 
-  bool playing_ = false;
-  double speed_ = 1.0;           // 0: as fast as it goes
+  std::atomic<bool> playing_{false};
+  std::atomic<double> speed_{1.0};  // 0: as fast as it goes
   double step_debt_ = 0.0;       // physics steps (live) or frames (replay) owed to the clock
   bool quit_ = false;
   int exit_status_ = 0;
@@ -114,7 +154,9 @@ class Viewer {
   int rate_frames_ = 0;
   double fps_ = 0.0, rtf_ = 0.0;
   long total_frames_ = 0;
-  double total_play_wall_s_ = 0.0, total_play_sim_s_ = 0.0;
+  double total_play_sim_s_ = 0.0;     // simulated seconds shown advancing
+  double last_advance_wall_s_ = 0.0;  // when the shown time last moved
+  double last_shown_time_s_ = 0.0;
   double start_wall_s_ = 0.0;
 };
 
