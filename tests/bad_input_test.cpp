@@ -392,7 +392,7 @@ const std::vector<BadInput>& cases() {
       {"ViewScriptUnknownAction", nullptr, {"view", "--script", "{dir}/script.txt"},
        {"{dir}/script.txt: jump 5: unknown action; the actions are step N, decide N, minute N, seek T_S, select I, "
         "select none, pause, play, wait N, speed X, speed max, drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot "
-        "NAME, quit (line 2)"},
+        "NAME, record start, record stop, quit (line 2)"},
        Setup::kScript, nullptr, "step 2\njump 5\n"},
       {"ViewScriptMissing", nullptr, {"view", "--script", "{dir}/nothing.txt"},
        {"{dir}/nothing.txt: cannot be read (missing?)"}},

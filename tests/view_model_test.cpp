@@ -257,8 +257,8 @@ TEST(ViewScript, ListsEveryBadLineWithItsReason) {
     for (const Problem& p : e.problems()) lines.push_back(p.line());
     const std::vector<std::string> expected{
         "s.txt: jump 5: unknown action; the actions are step N, decide N, minute N, seek T_S, select I, select none, "
-        "pause, play, wait N, speed X, speed max, drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot NAME, quit "
-        "(line 1)",
+        "pause, play, wait N, speed X, speed max, drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot NAME, "
+        "record start, record stop, quit (line 1)",
         "s.txt: step -1: step: N must be a whole number in [1, 100000000] (line 2)",
         "s.txt: step 1 2: step: N must be a whole number in [1, 100000000] (line 3)",
         "s.txt: select 2: select: I must be a robot index in [0, 2) or none (line 4)",

@@ -182,6 +182,22 @@ TEST_F(ViewWindow, TheSelectedImmuneRobotShowsItsWinner) {
   EXPECT_EQ(str(png.at(at.x(robot.x_m) + ring, at.y(robot.y_m))), str(Rgb{255, 140, 0}));
 }
 
+TEST_F(ViewWindow, RecordsANumberedFrameSequence) {
+  const CliResult r = view({"--seed", "3"}, "record start\nplay\nwait 4\nrecord stop\nwait 3\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  int frames = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(scratch_ / "shots")) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.rfind("frame-", 0), 0u) << name;
+    ++frames;
+  }
+  EXPECT_EQ(frames, 5);  // the frame of `record start`, the four waited, none after `record stop`
+  const Png first(scratch_ / "shots" / "frame-000001.png"), last(scratch_ / "shots" / "frame-000005.png");
+  ASSERT_TRUE(first.ok());
+  ASSERT_TRUE(last.ok());
+  EXPECT_EQ(first.width(), 1280);
+}
+
 TEST_F(ViewWindow, OneDecisionIsOneDecisionPeriod) {
   const CliResult r = view({"--controller", "immune", "--seed", "2"},
                            "step 3\nscreenshot a\ndecide 1\nscreenshot b\ndecide\nscreenshot c\ndecide 5\nscreenshot d\n");

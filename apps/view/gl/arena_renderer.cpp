@@ -5,9 +5,6 @@
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -480,16 +477,6 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   };
   (void)solid;
 
-  static const bool prof = std::getenv("VPROF") != nullptr;
-  auto tick = [&](const char* what) {
-    if (!prof) return;
-    static auto last = std::chrono::steady_clock::now();
-    glFinish();
-    auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(now - last).count());
-    last = now;
-  };
-  tick("start");
   // The floor.
   rect(tris, 0.0, 0.0, W, H, rgba(kFloorColour));
   draw_solid(tris);
@@ -623,9 +610,7 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
             puck_px, packed(fill), packed(edge), puck_px >= 3.0 ? 1.0 : 0.0);
     }
     draw_image(iw, ih);
-    tick("splat");
     draw_trails();
-    tick("trails");
   } else {
     discs.reserve(pucks.floor.size());
     if (options.halos) {
@@ -636,9 +621,7 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       }
       draw_discs(discs, 0.5 * s.measure.cluster_distance_m, 0.0, 0.0);
     }
-    tick("halos");
     draw_trails();
-    tick("trails");
     // Floor pucks: a stack's coins lifted by 2.5 px each, as in the snapshots.
     discs.clear();
     for (const PuckDraw& d : pucks.floor) {
@@ -651,7 +634,6 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     draw_discs(discs, rp, kMinPuckPx, puck_px >= 3.0 ? 1.0 : 0.0);
   }
 
-  tick("pucks");
   // Walls outside the floor, so that the floor is exactly the arena.
   tris.clear();
   const double t = kWallPx * px;
@@ -683,7 +665,6 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     draw_solid(tris);
   }
 
-  tick("walls");
   // Robots.
   std::vector<RobotInstance> robots;
   robots.reserve(w.robots.size());
@@ -748,7 +729,6 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(robots.size()));
   }
 
-  tick("robots");
   // The selected robot's ring.
   if (options.selected >= 0 && options.selected < static_cast<int>(w.robots.size())) {
     const Robot& r = w.robots[options.selected];

@@ -389,6 +389,7 @@ void Viewer::run_script() {
         scene_dirty_ = true;
         break;
       case ActionKind::kScreenshot: pending_screenshot_ = a.name; return;
+      case ActionKind::kRecord: recording_frames_ = a.value != 0.0; break;
       case ActionKind::kQuit: quit_ = true; return;
     }
   }

@@ -16,7 +16,7 @@ namespace {
 
 constexpr const char* kActions =
     "step N, decide N, minute N, seek T_S, select I, select none, pause, play, wait N, speed X, speed max, "
-    "drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot NAME, quit";
+    "drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot NAME, record start, record stop, quit";
 
 std::vector<std::string> words_of(const std::string& line) {
   std::istringstream in(line);
@@ -140,6 +140,17 @@ std::vector<Action> parse_script(const std::string& text, const std::string& pat
         bad("drag: things are moved while paused (pause first)");
         continue;
       }
+    } else if (verb == "record") {
+      a.kind = ActionKind::kRecord;
+      if (w.size() != 2 || (w[1] != "start" && w[1] != "stop")) {
+        bad("record: record start, or record stop");
+        continue;
+      }
+      if (!context.screenshot_dir) {
+        bad("record: needs --screenshot-dir DIR to write the frames into");
+        continue;
+      }
+      a.value = w[1] == "start" ? 1.0 : 0.0;
     } else if (verb == "screenshot") {
       a.kind = ActionKind::kScreenshot;
       static const std::regex kName(R"([A-Za-z0-9_][A-Za-z0-9_.-]*)");

@@ -21,6 +21,7 @@ enum class ActionKind {
   kDragRobot,   // drag robot I X_M Y_M
   kDragPuck,    // drag puck I X_M Y_M
   kScreenshot,  // screenshot NAME: DIR/NAME.png and DIR/NAME.json (the viewer's state)
+  kRecord,      // record start / record stop: the numbered frame sequence DIR/frame-NNNNNN.png
   kQuit,
 };
 
