@@ -372,6 +372,7 @@ TEST_F(ViewRecording, RebuildsTheRecordedWorldAtAChosenTime) {
     rec.world_at(rec.frame_at(t), w);
     EXPECT_DOUBLE_EQ(w.time_s, t);
     for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(rec.robot_pose(rec.frame_at(t), i).x_m, w.robots[i].x_m);
       EXPECT_NEAR(w.robots[i].x_m, live.world().robots[i].x_m, 1e-6) << t;
       EXPECT_NEAR(w.robots[i].y_m, live.world().robots[i].y_m, 1e-6) << t;
       EXPECT_EQ(w.robots[i].held_puck, live.world().robots[i].held_puck) << t;

@@ -113,7 +113,14 @@ class ViewWindow : public testing::CliTest {
     for (const std::string& a : {std::string("--script"), (scratch_ / "script.txt").string(),
                                  std::string("--screenshot-dir"), (scratch_ / "shots").string()})
       args.push_back(a);
-    return run_cli(args, scratch_, "env DISPLAY=" + xvfb_->display());
+    return run_cli(args, scratch_, on_display());
+  }
+  // The viewer on the test's display. Under AddressSanitizer without leak detection: Mesa's software OpenGL,
+  // which libGL loads and unloads at run time, leaves ~100 bytes that LeakSanitizer can only attribute to an
+  // "<unknown module>", so no suppression can name them. Memory errors and undefined behaviour are still
+  // caught, and the viewer's model is leak-checked in process (view_model_test.cpp).
+  static std::string on_display() {
+    return "env DISPLAY=" + xvfb_->display() + " ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\"";
   }
   nlohmann::json state(const std::string& name) {
     return nlohmann::json::parse(read_file(scratch_ / "shots" / (name + ".json")));
@@ -238,7 +245,7 @@ TEST_F(ViewWindow, TheSimulationThreadRecordsTheSameRun) {
   ASSERT_EQ(a.status, 0) << a.err;
   const CliResult b = run_cli({"view", "--controller", "rules", "--seed", "9", "--max-minutes", "2", "--speed", "0",
                                "--quit-after", "4", "--stats", "--out", viewed.string()},
-                              scratch_, "env DISPLAY=" + xvfb_->display());
+                              scratch_, on_display());
   ASSERT_EQ(b.status, 0) << b.err;
   EXPECT_NE(b.out.find("frames="), std::string::npos) << b.out;
   const nlohmann::json j = nlohmann::json::parse(read_file(viewed / "run.json"));

@@ -348,12 +348,10 @@ void Viewer::advance(double wall_dt_s) {
     if (replay_frame_ >= rec.frames() - 1) {
       playing_ = false;
     } else {
-      const double before = rec.frame_time_s(replay_frame_);
       step_debt_ += (speed_ > 0.0 ? speed_.load() : 1000.0) * wall_dt_s / rec.period_s();
       const int owed = static_cast<int>(std::floor(step_debt_));
       step_debt_ -= owed;
       if (owed > 0) set_replay_frame(replay_frame_ + owed);
-      (void)before;
     }
   }
 }
@@ -428,9 +426,8 @@ void Viewer::frame() {
   // The rates shown, over the last half second: frames drawn, simulated seconds per real second.
   {
     const double now = wall_now(), t = world().time_s;
-    static double last = now;
-    const double real_dt = now - last;
-    last = now;
+    const double real_dt = frame_wall_s_ > 0.0 ? now - frame_wall_s_ : 0.0;
+    frame_wall_s_ = now;
     const double simulated = std::max(0.0, t - last_shown_time_s_);
     last_shown_time_s_ = t;
     total_play_sim_s_ += simulated;
@@ -869,9 +866,7 @@ void Viewer::panel_robot() {
   if (live_) {
     ImGui::Text("speed v %.4f m/s  omega %.3f rad/s", r.v_mps, r.omega_radps);
   } else if (replay_frame_ > 0) {
-    World before;
-    prep_.recording->world_at(replay_frame_ - 1, before);
-    const Robot& b = before.robots[selected_];
+    const Pose b = prep_.recording->robot_pose(replay_frame_ - 1, selected_);
     const double dt = prep_.recording->frame_time_s(replay_frame_) - prep_.recording->frame_time_s(replay_frame_ - 1);
     ImGui::Text("speed %.4f m/s (over the last frame)", std::hypot(r.x_m - b.x_m, r.y_m - b.y_m) / dt);
   }

@@ -157,6 +157,7 @@ class Viewer {
   double total_play_sim_s_ = 0.0;     // simulated seconds shown advancing
   double last_advance_wall_s_ = 0.0;  // when the shown time last moved
   double last_shown_time_s_ = 0.0;
+  double frame_wall_s_ = 0.0;  // when the last frame began
   double start_wall_s_ = 0.0;
 };
 

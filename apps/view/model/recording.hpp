@@ -27,6 +27,11 @@ class Recording {
   // The last frame at or before `time_s` (the first for earlier times).
   int frame_at(double time_s) const;
 
+  // A robot's recorded pose at a frame.
+  Pose robot_pose(int frame, int robot) const {
+    const std::size_t at = 3 * (static_cast<std::size_t>(frame) * robots_ + robot);
+    return {pose_[at], pose_[at + 1], pose_[at + 2]};
+  }
   // The world at a frame: robot poses and held pucks, the pucks' positions and holders (a held puck at its
   // robot's scoop centre, as in a live world), the grids built for the cluster count and the sensors.
   void world_at(int frame, World& w) const;
