@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,7 @@ Action add_run_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_reproduce_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
+Action add_sweep_command(CLI::App& app);
 // argv: the command line as typed, handed on to stigmergy-view.
 Action add_view_command(CLI::App& app, int argc, char** argv);
 
@@ -29,6 +31,7 @@ struct ScenarioOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> max_minutes;
   std::string network_file;
+  std::vector<std::string> sets;  // --set KEY=VALUE, applied after the file, before the other overrides
 
   void add_to(CLI::App& app, bool with_seed_and_cap = true);
   // Loads, applies the overrides, validates; throws InputError naming the option or key at fault.

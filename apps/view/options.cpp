@@ -15,7 +15,7 @@ void ViewOptions::add_to(CLI::App& app) {
                      "Replay a finished `stigmergy run --out` directory (trajectory.csv, puck_events.csv) instead of "
                      "running")
           ->type_name("DIR");
-  for (const char* name : {"--scenario", "--controller", "--robots", "--seed", "--network", "--max-minutes"})
+  for (const char* name : {"--scenario", "--controller", "--robots", "--seed", "--network", "--max-minutes", "--set"})
     if (CLI::Option* o = app.get_option_no_throw(name)) replay->excludes(o);
   app.add_option("--script", script_file,
                  "Run the actions of FILE (step N, decide N, minute N, select I, pause, play, drag robot|puck I X Y, "

@@ -16,8 +16,8 @@
 
 #include <fmt/format.h>
 
-#include "experiment/reproduce_journal.hpp"
 #include "render/csv.hpp"
+#include "render/gnuplot.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/render.hpp"
@@ -29,112 +29,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kGnuplotPackage = "gnuplot-nox";
-constexpr int kSampleRuns = 4;  // thin lines per setting: the paper's Figs. 6 and 7 show four experiments
 constexpr const char* kSampleRunsCsv = "sample_runs.csv";
 // One colour per robot count (1, 2, ...), as the paper's figures pair one and two robots.
 constexpr const char* kRobotColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
 
-std::string find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t colon = std::min(dirs.find(':', start), dirs.size());
-    const std::string dir = dirs.substr(start, colon - start);
-    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + name;
-    if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
-    start = colon + 1;
-  }
-  return {};
-}
-
-std::string gnuplot_path() {
-  const std::string path = find_on_path("gnuplot");
-  if (path.empty())
-    throw InputError(Problem{"gnuplot", "", "not found on PATH",
-                             fmt::format("the figures are drawn by gnuplot: install the Debian package {} "
-                                         "(apt-get install {}, or scripts/install-deps.sh)",
-                                         kGnuplotPackage, kGnuplotPackage)});
-  return path;
-}
-
-// Runs `gnuplot SCRIPT` with DIR as its working directory (the script's paths are relative to it). A failure
-// of a script we wrote, on data we wrote, is our fault: an internal error with gnuplot's message.
-void run_gnuplot(const std::string& dir, const std::string& script) {
-  const std::string gnuplot = gnuplot_path();
-  int err[2];
-  if (::pipe(err) != 0) throw std::runtime_error(fmt::format("pipe: {}", std::strerror(errno)));
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(fmt::format("fork: {}", std::strerror(errno)));
-  if (pid == 0) {
-    ::close(err[0]);
-    ::dup2(err[1], STDERR_FILENO);
-    const int null = ::open("/dev/null", O_RDWR);
-    if (null >= 0) {
-      ::dup2(null, STDIN_FILENO);
-      ::dup2(null, STDOUT_FILENO);
-    }
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    const char* argv[] = {"gnuplot", script.c_str(), nullptr};
-    ::execv(gnuplot.c_str(), const_cast<char* const*>(argv));
-    ::_exit(127);
-  }
-  ::close(err[1]);
-  std::string message;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t got = ::read(err[0], buffer, sizeof buffer);
-    if (got > 0)
-      message.append(buffer, static_cast<std::size_t>(got));
-    else if (got == 0 || errno != EINTR)
-      break;
-  }
-  ::close(err[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(fmt::format("gnuplot {} in {} failed (status {}): {}", script, dir,
-                                         WIFEXITED(status) ? WEXITSTATUS(status) : -1, message));
-}
-
-std::string gp_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-// The terminals, shared by every script: one loop draws the PNG and the SVG from the same commands.
-std::string terminal_loop_head(const std::string& name, int width, int height) {
-  return fmt::format(
-      "do for [format in \"png svg\"] {{\n"
-      "  if (format eq \"png\") {{\n"
-      "    set terminal pngcairo size {0},{1} enhanced font \"DejaVu Sans,12\" linewidth 1.2\n"
-      "  }} else {{\n"
-      "    set terminal svg size {0},{1} enhanced font \"DejaVu Sans,12\" linewidth 1.2 background rgb \"white\"\n"
-      "  }}\n"
-      "  set output \"{2}.\" . format\n",
-      width, height, name);
-}
-
-constexpr const char* kCommonStyle =
-    "set datafile separator comma\n"
-    "set encoding utf8\n"
-    "set border 3 lw 1.2\n"
-    "set tics nomirror out scale 0.6\n"
-    "set grid xtics ytics lc rgb \"#e4e4e4\" lw 1 dt 1\n"
-    "set key noopaque samplen 2.5 spacing 1.15\n"
-    "set xlabel \"time (min)\"\n";
-
-void write_script(const fs::path& path, const std::string& text) { write_file_atomic(path.string(), text); }
-
 }  // namespace
-
-void require_gnuplot() { (void)gnuplot_path(); }
 
 void write_run_figures(const std::string& dir) {
   require_gnuplot();
@@ -190,35 +89,8 @@ void write_run_figures(const std::string& dir) {
 
 namespace {
 
-// sample_runs.csv from the sweep's journal: the first few runs of each setting, minute by minute, one block
-// per run (gnuplot breaks a line at a blank line). Returns false when there is no journal to read.
-bool write_sample_runs(const fs::path& d) {
-  const fs::path journal = d / kReproduceJournal;
-  if (!fs::exists(journal)) return fs::exists(d / kSampleRunsCsv);
-  JournalContents contents;
-  try {
-    contents = read_journal(journal.string());
-  } catch (const InputError&) {
-    return fs::exists(d / kSampleRunsCsv);  // a damaged journal costs only the thin lines
-  }
-  std::vector<const ReproduceRun*> runs;
-  for (const ReproduceRun& r : contents.runs) runs.push_back(&r);
-  std::sort(runs.begin(), runs.end(), [](const ReproduceRun* a, const ReproduceRun* b) {
-    return std::tie(a->controller, a->robots, a->run) < std::tie(b->controller, b->robots, b->run);
-  });
-  std::string out = "controller,robots,run,minute,clusters,largest_cluster\n";
-  std::map<std::pair<std::string, int>, int> taken;
-  for (const ReproduceRun* r : runs) {
-    if (taken[{r->controller, r->robots}]++ >= kSampleRuns) continue;
-    for (std::size_t m = 0; m < r->clusters.size(); ++m)
-      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", r->controller, r->robots, r->run, m,
-                     r->clusters[m], r->largest[m]);
-    out += "\n";
-  }
-  if (runs.empty()) return false;
-  write_file_atomic((d / kSampleRunsCsv).string(), out);
-  return true;
-}
+// sample_runs.csv (the first few runs of each setting, written with the sweep's result files): the thin lines.
+bool has_sample_runs(const fs::path& d) { return fs::exists(d / kSampleRunsCsv); }
 
 struct Measure {
   std::string file;    // clusters, largest
@@ -255,7 +127,7 @@ void write_reproduce_figures(const std::string& dir) {
     return rank(a) < rank(b);
   });
   if (controllers.empty()) throw InputError(Problem{curves.path, "", "", "holds no rows to draw"});
-  const bool samples = write_sample_runs(d);
+  const bool samples = has_sample_runs(d);
 
   const std::vector<Measure> measures{
       {"clusters", "clusters", "clusters", "Number of clusters", "number of clusters", "right top"},
@@ -272,7 +144,7 @@ void write_reproduce_figures(const std::string& dir) {
         "# A value of one setting, NaN for the other rows (gnuplot leaves NaN points out).\n"
         "setting(c, r, v) = (strcol(\"controller\") eq c && column(\"robots\") == r) ? v : NaN\n",
         m.file, m.title,
-        samples ? fmt::format("; thin lines: the first {} runs of each setting, from {}", kSampleRuns, kSampleRunsCsv)
+        samples ? fmt::format("; thin lines: the first runs of each setting, from {}", kSampleRunsCsv)
                 : "",
         kCommonStyle);
     gp += terminal_loop_head(m.file, std::max(560, 400 * panels), 470);
@@ -281,6 +153,14 @@ void write_reproduce_figures(const std::string& dir) {
                                             runs_per_setting > 0 ? fmt::format("{} runs per setting", runs_per_setting)
                                                                  : std::string("the runs"))));
     gp += fmt::format("  set ylabel {}\n  set key {}\n  set xrange [0:*]\n", gp_string(m.ylabel), m.key);
+    // At most five labelled minutes per panel, on a round step, so that the labels never run into each other
+    // (at the 1,440-minute cap the default step of 200 crowded them into "800100012001400").
+    gp += "  stats \"curves.csv\" using \"minute\" nooutput\n"
+          "  xstep = 0\n"
+          "  do for [step in \"1 2 5 10 15 30 60 120 180 240 360 480 720 1440 2880 5760\"] {\n"
+          "    if (xstep == 0 && STATS_max / real(step) <= 4) { xstep = int(step) }\n"
+          "  }\n"
+          "  if (xstep > 0) { set xtics xstep } else { set xtics autofreq }\n";
     // One y scale for every panel, so that the controllers compare at a glance; from the data, so that the
     // script stays right for a new curves.csv.
     gp += fmt::format("  stats \"curves.csv\" using \"{}_p90\" nooutput\n  ymax = STATS_max\n", m.prefix);
