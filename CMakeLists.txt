@@ -15,6 +15,7 @@ option(STIGMERGY_TSAN "Build with ThreadSanitizer (for the parallel reproduce ru
 option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
 option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STIGMERGY_BUILD_VIEW "Build stigmergy-view, the window of `stigmergy view` (GLFW, OpenGL 3, Dear ImGui)" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -65,7 +66,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIGMERGY_SANITIZE AND NOT STIGME
 endif()
 
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES})
+# The experiment `stigmergy reproduce` runs, compiled in from its file so that the two never differ.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/experiments/paper.toml PAPER_EXPERIMENT_TOML)
+configure_file(src/experiment/paper_experiment.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_experiment.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/experiments/paper.toml)
+add_library(stigmergy_core STATIC ${STIGMERGY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_experiment.cpp)
 target_include_directories(stigmergy_core PUBLIC include PRIVATE src)
 target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO
   PRIVATE tomlplusplus::tomlplusplus)
@@ -73,9 +78,31 @@ target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CUR
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
-add_executable(stigmergy ${STIGMERGY_APP_SOURCES})
+# apps/view/options.cpp: `stigmergy view` parses the viewer's options itself (no GL in it), then execs
+# stigmergy-view.
+add_executable(stigmergy ${STIGMERGY_APP_SOURCES} apps/view/options.cpp)
 target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
 set_target_properties(stigmergy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The viewer's model (the live run, the replay record, the script, what to draw): no GL, so that the tests
+# link it and run without a display.
+file(GLOB STIGMERGY_VIEW_MODEL_SOURCES CONFIGURE_DEPENDS apps/view/model/*.cpp)
+add_library(stigmergy_view_model STATIC ${STIGMERGY_VIEW_MODEL_SOURCES})
+target_include_directories(stigmergy_view_model PUBLIC apps PRIVATE src)
+target_link_libraries(stigmergy_view_model PUBLIC stigmergy_core)
+
+# stigmergy-view: the window. GL, GLFW and Dear ImGui (Debian's libimgui-dev ships the GLFW and OpenGL 3
+# backends compiled into libimgui.a) are linked here only.
+if(STIGMERGY_BUILD_VIEW)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  file(GLOB STIGMERGY_VIEW_SOURCES CONFIGURE_DEPENDS apps/view/gl/*.cpp)
+  add_executable(stigmergy-view ${STIGMERGY_VIEW_SOURCES} apps/view/options.cpp apps/stigmergy/scenario_options.cpp)
+  target_include_directories(stigmergy-view PRIVATE apps src)
+  target_link_libraries(stigmergy-view PRIVATE stigmergy_view_model CLI11::CLI11 glfw OpenGL::GL PkgConfig::IMGUI)
+  set_target_properties(stigmergy-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 if(STIGMERGY_BUILD_TESTS)
   enable_testing()
@@ -84,13 +111,18 @@ if(STIGMERGY_BUILD_TESTS)
   file(GLOB STIGMERGY_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(stigmergy_tests ${STIGMERGY_TEST_SOURCES})
   target_include_directories(stigmergy_tests PRIVATE src tests)
-  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main)
   target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
   add_dependencies(stigmergy_tests stigmergy)
+  if(STIGMERGY_BUILD_VIEW)
+    # The viewer's tests run it under Xvfb with Mesa's software OpenGL (tests/view_test.cpp).
+    target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_VIEW_BINARY="$<TARGET_FILE:stigmergy-view>")
+    add_dependencies(stigmergy_tests stigmergy-view)
+  endif()
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
   # The fuzz targets' seed corpora (data/ and fuzz/corpus/, merged from earlier fuzz runs) and every crash a fuzz run ever found, replayed as ordinary tests.
-  foreach(target scenario network)
+  foreach(target scenario network experiment)
     add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
     target_link_libraries(fuzz_replay_${target} PRIVATE stigmergy_core)
   endforeach()
@@ -98,6 +130,8 @@ if(STIGMERGY_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/scenario    ${CMAKE_SOURCE_DIR}/fuzz/regressions/scenario)
   add_test(NAME FuzzReplay.network COMMAND fuzz_replay_network ${CMAKE_SOURCE_DIR}/data/networks
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/network    ${CMAKE_SOURCE_DIR}/fuzz/regressions/network)
+  add_test(NAME FuzzReplay.experiment COMMAND fuzz_replay_experiment ${CMAKE_SOURCE_DIR}/data/experiments
+    ${CMAKE_SOURCE_DIR}/fuzz/corpus/experiment ${CMAKE_SOURCE_DIR}/fuzz/regressions/experiment)
 endif()
 
 if(STIGMERGY_BUILD_BENCH)
@@ -110,7 +144,7 @@ if(STIGMERGY_BUILD_BENCH)
 endif()
 
 if(STIGMERGY_FUZZ)
-  foreach(target scenario network)
+  foreach(target scenario network experiment)
     add_executable(fuzz_${target} fuzz/${target}_fuzz.cpp)
     target_link_libraries(fuzz_${target} PRIVATE stigmergy_core)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

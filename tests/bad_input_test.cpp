@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "experiment/reproduce_journal.hpp"
+#include "experiment/sweep_journal.hpp"
 #include "stigmergy/reproduce.hpp"
 
 namespace stigmergy {
@@ -34,6 +34,9 @@ enum class Setup {
   kJournal,              // {dir}/res/.journal.jsonl holds the row's `journal` text
   kJournalIsADirectory,  // {dir}/res/.journal.jsonl is a directory
   kReadOnlyDir,          // {dir}/ro exists with mode 0555 (the program runs unprivileged when the test is root)
+  kExperiment,           // `body` is an experiment file at {file}, which `args` names (no --scenario)
+  kScript,               // {dir}/script.txt holds the row's `script` text (stigmergy view --script)
+  kNoDisplay,            // the program runs without DISPLAY (stigmergy view)
 };
 
 // In `body`, `args`, `lines` and `journal`, {file} stands for the scenario file's path, {dir} for the scratch
@@ -46,13 +49,17 @@ struct BadInput {
   std::vector<std::string> lines;  // stderr, exactly: each line after its "stigmergy: error: "
   Setup setup = Setup::kNone;
   const char* journal = nullptr;
+  const char* script = nullptr;
 };
+
+// The experiment rows: `stigmergy sweep {file}` into {dir}/res.
+#define SWEEP "sweep", "{file}", "--no-figures", "--out", "{dir}/res"
 
 // The journal rows resume this sweep.
 #define RESUME \
   "reproduce", "--resume", "--runs", "3", "--seed", "5", "--max-minutes", "20", "--no-figures", "--out", "{dir}/res"
 #define HEADER                                                                                            \
-  R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})" \
+  R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})" \
   "\n"
 
 const std::vector<BadInput>& cases() {
@@ -317,20 +324,28 @@ const std::vector<BadInput>& cases() {
       {"ResumeAnotherScenario",
        nullptr,
        {RESUME},
-       {"--resume = {dir}/res/.journal.jsonl: was made with another scenario, runs, seed or cap (fingerprint "
-        "0123456789abcdef, runs 3, seed 5, max-minutes 20; now {fingerprint}, 3, 5, 20): run without --resume to start "
-        "again"},
+       {"--resume = {dir}/res/.journal.jsonl: was made with another experiment, scenario, replicates, seed or cap "
+        "(\"paper\": fingerprint 0123456789abcdef, 6 points x 3 replicates, seed 5, max-minutes 20; now \"paper\": "
+        "{fingerprint}, 6 x 3, 5, 20): run without --resume to start again"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":1,"fingerprint":"0123456789abcdef","runs":3,"seed":5,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"0123456789abcdef","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeAnotherSeed",
        nullptr,
        {RESUME},
-       {"--resume = {dir}/res/.journal.jsonl: was made with another scenario, runs, seed or cap (fingerprint "
-        "{fingerprint}, runs 3, seed 6, max-minutes 20; now {fingerprint}, 3, 5, 20): run without --resume to start "
-        "again"},
+       {"--resume = {dir}/res/.journal.jsonl: was made with another experiment, scenario, replicates, seed or cap "
+        "(\"paper\": fingerprint {fingerprint}, 6 points x 3 replicates, seed 6, max-minutes 20; now \"paper\": "
+        "{fingerprint}, 6 x 3, 5, 20): run without --resume to start again"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":6,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":6,"max_minutes":20})"
+       "\n"},
+      {"ResumeAnOlderJournal",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 1 is not a journal line (a journal of an older stigmergy, before the sweep "
+        "engine); delete the file or run without --resume"},
+       Setup::kJournal,
+       R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeAnotherJournalVersion",
        nullptr,
@@ -338,7 +353,7 @@ const std::vector<BadInput>& cases() {
        {"{dir}/res/.journal.jsonl: line 1 is not a journal line (another journal version); delete the file or run "
         "without --resume"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":2,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":2,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeCorruptMiddleLine",
        nullptr,
@@ -348,15 +363,15 @@ const std::vector<BadInput>& cases() {
         "without --resume"},
        Setup::kJournal,
        HEADER "not a journal line\n"
-              R"({"controller":"random"})"
+              R"({"point":0})"
               "\n"},
       {"ResumeCorruptWholeLastLine",
        nullptr,
        {RESUME},
-       {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.out_of_range.403] key 'robots' not "
-        "found); delete the file or run without --resume"},
+       {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.out_of_range.403] key 'replicate' "
+        "not found); delete the file or run without --resume"},
        Setup::kJournal,
-       HEADER R"({"controller":"random"})"
+       HEADER R"({"point":0})"
               "\n"},
       {"ResumeUnequalRecords",
        nullptr,
@@ -364,7 +379,7 @@ const std::vector<BadInput>& cases() {
        {"{dir}/res/.journal.jsonl: line 2 is not a journal line (the per-minute records are empty or of unequal "
         "length); delete the file or run without --resume"},
        Setup::kJournal,
-       HEADER R"({"controller":"random","robots":1,"run":0,"seed":1,"minutes_to_single_cluster":null,"pickups":0,)"
+       HEADER R"({"point":0,"replicate":0,"seed":1,"minutes_to_single_cluster":null,"pickups":0,)"
               R"("drops":0,"wall_contacts":0,"robot_contacts":0,"steps":0,"wall_s":0,"clusters":[49,40],"largest":[1]})"
               "\n"},
       {"ResumeJournalIsADirectory",
@@ -372,13 +387,172 @@ const std::vector<BadInput>& cases() {
        {RESUME},
        {"{dir}/res/.journal.jsonl: is not a regular file; delete it or run without --resume"},
        Setup::kJournalIsADirectory},
+      // Experiment files (stigmergy sweep): every problem names the file, the key and the line.
+      {"ExperimentMissingFile", nullptr, {"sweep", "{dir}/none.toml", "--out", "{dir}/res"}, {"{dir}/none.toml: no such file"}},
+      {"ExperimentSyntaxError",
+       "design = \n",
+       {SWEEP},
+       {"{file}:1:10: TOML syntax error: Error while parsing key-value pair: expected value, saw '\\n'"},
+       Setup::kExperiment},
+      {"ExperimentUnknownKey", "desing = \"grid\"\n", {SWEEP}, {"{file}: desing = \"grid\": unknown key (line 1)"}, Setup::kExperiment},
+      {"ExperimentUnknownDesign",
+       "design = \"latin\"\n",
+       {SWEEP},
+       {"{file}: design = \"latin\": one of grid, one-at-a-time, morris (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentZeroReplicates",
+       "replicates = 0\n",
+       {SWEEP},
+       {"{file}: replicates = 0: must be an integer in [1, 100000] (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentFactorWithoutKey",
+       "[[factor]]\nvalues = [1]\n",
+       {SWEEP},
+       {"{file}: factor[1].key = missing: each factor names a scenario key (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentUnknownFactorKey",
+       "[[factor]]\nkey = \"robots.sped_mps\"\nvalues = [0.05]\n",
+       {SWEEP},
+       {"{file}: robots.sped_mps = 0.05: unknown key (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentValueOutOfRange",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [0.05,\n  -1]\n",
+       {SWEEP},
+       {"{file}: robots.speed_mps = -1: must be a finite number in (0, 100] (line 4)"},
+       Setup::kExperiment},
+      {"ExperimentNaNValue",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [nan]\n",
+       {SWEEP},
+       {"{file}: robots.speed_mps = nan: must be a finite number in (0, 100] (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentEmptyValues",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = []\n",
+       {SWEEP},
+       {"{file}: factor[1].values = []: must list at least one value (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentValuesAndRange",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [0.05]\nrange = { from = 0.03, to = 0.09, levels = 3 }\n",
+       {SWEEP},
+       {"{file}: factor[1] = values and range: give one of them (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentRangeWithoutLevels",
+       "[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09 }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = no levels: a range needs levels (how many values from `from` to `to`) (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentRangeOfAString",
+       "[[factor]]\nkey = \"controller\"\nrange = { from = 1, to = 2, levels = 2 }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = a range: controller is not a number: list its values (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentWholeNumbersCollapse",
+       "[[factor]]\nkey = \"robots.count\"\nrange = { from = 1, to = 2, levels = 5 }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = from 1 to 2, 5 levels: robots.count takes whole numbers: the levels must round to "
+        "different values (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentMorrisOneLevel",
+       "design = \"morris\"\n[morris]\ntrajectories = 4\nlevels = 1\n[[factor]]\nkey = \"robots.speed_mps\"\n"
+       "range = { from = 0.03, to = 0.09 }\n",
+       {SWEEP},
+       {"{file}: morris.levels = 1: must be an even integer in [2, 10000] (Morris 1991: the step p / (2 (p - 1)) lies "
+        "on the grid only for even p) (line 4)"},
+       Setup::kExperiment},
+      {"ExperimentMorrisNonNumericFactor",
+       "design = \"morris\"\n[morris]\ntrajectories = 4\nlevels = 4\n[[factor]]\nkey = \"controller\"\n"
+       "values = [\"rules\", \"immune\"]\n",
+       {SWEEP},
+       {"{file}: factor[1] = controller: a Morris design screens numeric ranges: give range = { from, to }, or cross = "
+        "true to repeat the screening at each value (line 5)"},
+       Setup::kExperiment},
+      {"ExperimentMorrisWithoutItsTable",
+       "design = \"morris\"\n[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09 }\n",
+       {SWEEP},
+       {"{file}: morris = missing: design = \"morris\" needs a [morris] table with trajectories and levels"},
+       Setup::kExperiment},
+      {"ExperimentMorrisTableInAGrid",
+       "[morris]\ntrajectories = 4\nlevels = 4\n",
+       {SWEEP},
+       {"{file}: morris = a table: only for design = \"morris\" (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentDuplicateFactor",
+       "[[factor]]\nkey = \"robots.count\"\nvalues = [1]\n[[factor]]\nkey = \"robots.count\"\nvalues = [2]\n",
+       {SWEEP},
+       {"{file}: factor[2].key = \"robots.count\": is already a factor (line 5)"},
+       Setup::kExperiment},
+      {"ExperimentSeedAsAFactor",
+       "[[factor]]\nkey = \"seed\"\nvalues = [1, 2]\n",
+       {SWEEP},
+       {"{file}: factor[1].key = \"seed\": the replicates set the seeds; vary `replicates` or the top-level seed (line 2)"},
+       Setup::kExperiment},
+      {"ExperimentMissingScenario",
+       "scenario = \"none.toml\"\n",
+       {SWEEP},
+       {"{file}: scenario = \"none.toml\": {dir}/none.toml: no such file (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentLogScaleFromZero",
+       "[[factor]]\nkey = \"behaviour.backup_s\"\nrange = { from = 0, to = 2, levels = 3, scale = \"log\" }\n",
+       {SWEEP},
+       {"{file}: factor[1].range = from 0 to 2: a log scale needs from and to above 0 (line 3)"},
+       Setup::kExperiment},
+      {"ExperimentClaimsWithoutTheirFactors",
+       "claims = true\n[[factor]]\nkey = \"controller\"\nvalues = [\"rules\"]\n",
+       {SWEEP},
+       {"{file}: claims = true: the paper's claims compare controllers and robot counts: add the factors controller and "
+        "robots.count (line 1)"},
+       Setup::kExperiment},
+      {"ExperimentValueBreaksAnotherKey",
+       "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.2]\n",
+       {SWEEP},
+       {"{file}: pucks.count = 49: more pucks than fit on a grid in a 0.2 x 0.9 m arena with radius 0.015 m (at most "
+        "145) (with arena.width_m = 0.2, line 3)"},
+       Setup::kExperiment},
+      {"ExperimentCombinationThatCannotRun",
+       "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.3, 0.9]\n[[factor]]\nkey = \"robots.count\"\nvalues = [2, 40]\n",
+       {SWEEP},
+       {"{file}: robots.count = 40: more robots than fit at random (their discs may cover at most 40% of the arena) "
+        "(line 6) (design point 1: arena.width_m = 0.3, robots.count = 40)"},
+       Setup::kExperiment},
+      {"ExperimentTooManyRuns",
+       "replicates = 100000\n[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09, levels = 200 }\n",
+       {SWEEP},
+       {"{file}: replicates = 100000 x 200 design points: at most 10000000 runs in one experiment"},
+       Setup::kExperiment},
+      {"SweepZeroReplicates", "", {SWEEP, "--replicates", "0"}, {"--replicates = 0: must be in [1, 100000]"}, Setup::kExperiment},
+      {"SweepZeroMaxMinutes", "", {SWEEP, "--max-minutes", "0"}, {"--max-minutes = 0: must be at least 1"}, Setup::kExperiment},
+      {"SweepUnknownOption",
+       "",
+       {SWEEP, "--bogus"},
+       {"The following argument was not expected: --bogus (see stigmergy --help)"},
+       Setup::kExperiment},
+      {"SweepZeroJobs", "", {SWEEP, "--jobs", "0"}, {"--jobs = 0: must be in [1, 1024]"}, Setup::kExperiment},
       // plot.
       {"PlotMissingDirectory", nullptr, {"plot", "{dir}/none"}, {"DIR = {dir}/none: no such directory"}},
       {"PlotNotAnOutputDirectory",
        nullptr,
        {"plot", "{dir}"},
-       {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json) or of `stigmergy reproduce` "
-        "(curves.csv)"}},
+       {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json), of `stigmergy reproduce` "
+        "(curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"}},
+      // stigmergy view: checked before any window opens (so with or without a display).
+      {"ViewReplayDirMissing", nullptr, {"view", "--replay", "{dir}/nothing"},
+       {"--replay = {dir}/nothing: no such directory"}},
+      {"ViewReplayDirNotARun", nullptr, {"view", "--replay", "{dir}"},
+       {"{dir}/run.json: is missing: --replay needs a directory written by `stigmergy run --out`"}},
+      {"ViewReplayWithAScenarioOption", nullptr, {"view", "--replay", "{dir}", "--robots", "3"},
+       {"--robots excludes --replay (see stigmergy --help)"}},
+      {"ViewScriptUnknownAction", nullptr, {"view", "--script", "{dir}/script.txt"},
+       {"{dir}/script.txt: jump 5: unknown action; the actions are step N, decide N, minute N, seek T_S, select I, "
+        "select none, pause, play, wait N, speed X, speed max, drag robot I X_M Y_M, drag puck I X_M Y_M, screenshot "
+        "NAME, record start, record stop, quit (line 2)"},
+       Setup::kScript, nullptr, "step 2\njump 5\n"},
+      {"ViewScriptMissing", nullptr, {"view", "--script", "{dir}/nothing.txt"},
+       {"{dir}/nothing.txt: cannot be read (missing?)"}},
+      {"ViewBadWindowSize", nullptr, {"view", "--window", "100x5"},
+       {"--window = 100x5: WIDTHxHEIGHT in pixels, from 320x240 to 8192x8192"}},
+      {"ViewNegativeSpeed", nullptr, {"view", "--speed", "-2"},
+       {"--speed = -2: a real-time factor in [0, 1000000] (0: as fast as it goes)"}},
+      {"ViewNoRobots", nullptr, {"view", "--robots", "0"}, {"--robots: robots.count = 0: must be an integer in [1, 100000]"}},
+      {"ViewNoDisplay", nullptr, {"view"}, {"no display: set DISPLAY or use xvfb-run"}, Setup::kNoDisplay},
   };
   return rows;
 }
@@ -412,11 +586,13 @@ std::map<std::string, std::string> tree(const fs::path& root) {
 }
 
 std::string paper_fingerprint() {
-  Scenario base = paper_scenario();
-  base.controller = std::string(kReproduceControllers[0]);
-  base.seed = 5;
-  base.measure.max_minutes = 20;
-  return journal_header_for(base, 3).fingerprint;
+  ReproduceOptions o;
+  o.base = paper_scenario();
+  o.base.controller = std::string(kReproduceControllers[0]);
+  o.base.seed = 5;
+  o.base.measure.max_minutes = 20;
+  o.runs = 3;
+  return experiment_fingerprint(reproduce_experiment(o));
 }
 
 class BadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {
@@ -437,6 +613,7 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
   std::string prefix;
   switch (row.setup) {
     case Setup::kNone:
+    case Setup::kExperiment:
       break;
     case Setup::kJournal:
       fs::create_directories(scratch_ / "res");
@@ -445,6 +622,12 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
       break;
     case Setup::kJournalIsADirectory:
       fs::create_directories(scratch_ / "res" / kReproduceJournal);
+      break;
+    case Setup::kScript:
+      write_file(scratch_ / "script.txt", row.script);
+      break;
+    case Setup::kNoDisplay:
+      prefix = "env -u DISPLAY";
       break;
     case Setup::kReadOnlyDir:
       fs::create_directories(scratch_ / "ro");
@@ -464,7 +647,7 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
   for (const std::string& a : row.args) args.push_back(substitute(a, values));
   if (row.body) {
     write_file(file, row.body);
-    args.insert(args.begin() + (args.empty() ? 0 : 1), {"--scenario", file});
+    if (row.setup != Setup::kExperiment) args.insert(args.begin() + (args.empty() ? 0 : 1), {"--scenario", file});
   }
   const bool is_run = !args.empty() && args[0] == "run";
   if (is_run && std::find(args.begin(), args.end(), "--out") == args.end()) {
