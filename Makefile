@@ -44,7 +44,7 @@ sanitize:
 
 # ThreadSanitizer on the tests of the parallel sweep runner: reproduce and sweep, in process and through the binary.
 tsan:
-	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R 'Reproduce|SweepCli'"
+	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R 'Reproduce|SweepCli|StepThreads|SwarmCli'"
 
 clean:
 	rm -rf build build-debug build-sanitize build-tsan build-fuzz

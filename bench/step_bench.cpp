@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "sense/concentration_detectors.hpp"
 #include "stigmergy/clusters.hpp"
 #include "stigmergy/controller.hpp"
 #include "stigmergy/experiment.hpp"
@@ -77,6 +78,26 @@ void BM_ConcentrationDetectors(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ConcentrationDetectors);
+
+// Eq. 1 for every robot of a scaled world (the paper's densities at state.range(0) robots), through the puck
+// rows and by the reference loop over every puck: per decision, the first grows with the square root of the
+// pucks, the second with the pucks (issue 11).
+void concentration_scaled(benchmark::State& state, bool indexed) {
+  // Warmed up by the random walk, which senses no concentration: only the loop below counts.
+  const Scenario s = scale_to_robots(paper_with("random"), static_cast<int>(state.range(0)));
+  const World w = warm_world(s);
+  const int m = s.robots.count;
+  int i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(indexed ? concentration_counts_indexed(w, i) : concentration_counts_brute_force(w, i));
+    i = i + 1 == m ? 0 : i + 1;
+  }
+  state.counters["pucks"] = s.pucks.count;
+}
+void BM_ConcentrationIndexed(benchmark::State& state) { concentration_scaled(state, true); }
+void BM_ConcentrationBruteForce(benchmark::State& state) { concentration_scaled(state, false); }
+BENCHMARK(BM_ConcentrationIndexed)->Arg(2)->Arg(20)->Arg(200)->Arg(2000)->Arg(4082);
+BENCHMARK(BM_ConcentrationBruteForce)->Arg(2)->Arg(20)->Arg(200)->Arg(2000);
 
 // What the gripper stage asks every physics step of each robot: the scoop, and the microswitch.
 void BM_ScoopAndMicroswitch(benchmark::State& state) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "stigmergy/controller.hpp"
+#include "stigmergy/experiment.hpp"
 #include "stigmergy/step.hpp"
 
 namespace {
@@ -107,6 +108,30 @@ TEST(NoAllocation, StepAllocatesNothing) {
       EXPECT_EQ(allocations, 0);
       EXPECT_EQ(w.step, 10001);
     }
+  }
+}
+
+TEST(NoAllocation, StepAllocatesNothingAt2000RobotsOnTwoThreads) {
+  // The scaled world of 2,000 robots and 49,000 pucks (issue 11), its stages spread over two threads (the
+  // team is started before counting; its workers' allocations would count too): six decisions, contacts
+  // and pick-ups (drops and the puck rows' refiling: StepAllocatesNothing's 10,000 steps).
+  for (const std::string& controller : controller_names()) {
+    SCOPED_TRACE(controller);
+    Scenario base = paper_scenario();
+    base.controller = controller;
+    const Scenario s = scale_to_robots(base, 2000);
+    World w = make_world(s, 0);
+    StepThreads threads(2);
+    step(s, w, threads);
+    long allocations = 0;
+    {
+      AllocationCounter counter;
+      for (int k = 0; k < 60; ++k) step(s, w, threads);
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0);
+    EXPECT_EQ(w.step, 61);
+    EXPECT_GT(w.counters.pickups, 0);
   }
 }
 

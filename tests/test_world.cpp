@@ -11,12 +11,11 @@ World hand_made_world(const Scenario& base, const std::vector<Pose>& robots,
   s.robots.count = static_cast<int>(robots.size());
   s.robots.initial_poses = robots;
   World w = make_world(s, 0);
-  w.puck_grid.clear();
   for (std::size_t p = 0; p < pucks.size(); ++p) {
     w.puck_x[p] = pucks[p].first;
     w.puck_y[p] = pucks[p].second;
-    w.puck_grid.insert(static_cast<int>(p), w.puck_x[p], w.puck_y[p]);
   }
+  file_floor_pucks(s, w);
   return w;
 }
 
@@ -31,8 +30,7 @@ HandMade hand_made(const Scenario& base, const std::vector<Pose>& robots,
 }
 
 void hold_puck(World& w, int robot, int puck) {
-  w.puck_grid.remove(puck);
-  w.puck_holder[puck] = robot;
+  take_puck(w, puck, robot);
   w.robots[robot].held_puck = puck;
   gripper_point(w.derived, w.robots[robot], w.puck_x[puck], w.puck_y[puck]);
 }

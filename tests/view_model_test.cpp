@@ -117,7 +117,7 @@ TEST(ViewLiveRun, DecisionStepsShowTheDecisionJustMadeThroughTheController) {
   LiveRun live(s, false, 0);
   live.follow_network(1);
   live.advance_decisions(30);
-  const Robot& r = live.world().robots[1];
+  const RobotControl& r = live.world().controls[1];
   const ControllerState st = r.controller->state();
   // The last decision was at the previous decision time; its update is the --trace row the panel shows.
   EXPECT_NEAR(r.readings.time_s, 2.9, 1e-9);

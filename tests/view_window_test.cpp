@@ -167,7 +167,7 @@ TEST_F(ViewWindow, TheSelectedImmuneRobotShowsItsWinner) {
   view::LiveRun live(paper("immune", 5), false, 0);
   live.follow_network(1);
   live.advance_decisions(40);
-  const ControllerState expected = live.world().robots[1].controller->state();
+  const ControllerState expected = live.world().controls[1].controller->state();
   const nlohmann::json sel = state("w")["selected"];
   ASSERT_TRUE(sel.is_object());
   EXPECT_EQ(sel["robot"], 1);
@@ -178,7 +178,7 @@ TEST_F(ViewWindow, TheSelectedImmuneRobotShowsItsWinner) {
   EXPECT_EQ(sel["trace_row"], live.network_history().last_row);
   EXPECT_EQ(sel["antibody_concentration"].get<std::vector<double>>(),
             std::vector<double>(expected.antibody_concentration.begin(), expected.antibody_concentration.end()));
-  EXPECT_DOUBLE_EQ(sel["readings_time_s"].get<double>(), live.world().robots[1].readings.time_s);
+  EXPECT_DOUBLE_EQ(sel["readings_time_s"].get<double>(), live.world().controls[1].readings.time_s);
   // The selected robot is ringed in orange, its centre keeps the body's colour.
   const Png png(shot("w"));
   const Placement at(state("w"));

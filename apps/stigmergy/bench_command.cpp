@@ -1,4 +1,5 @@
-// stigmergy bench: simulated robot-seconds per wall-clock second per core (SPEC 8), median of repeats.
+// stigmergy bench: simulated robot-seconds per wall-clock second (SPEC 8) on --threads threads, median of
+// repeats.
 #include <algorithm>
 #include <cstdio>
 
@@ -18,6 +19,7 @@ struct BenchArgs {
   double sim_seconds = 600.0;
   int repeats = 5;
   bool scale = false;
+  int threads = 1;
 };
 
 int bench(const BenchArgs& args) {
@@ -25,6 +27,7 @@ int bench(const BenchArgs& args) {
     throw InputError(Problem{"--sim-seconds", "", fmt::format("{}", args.sim_seconds), "must be in (0, 1e7]"});
   if (args.repeats < 1 || args.repeats > 1000)
     throw InputError(Problem{"--repeats", "", fmt::format("{}", args.repeats), "must be in [1, 1000]"});
+  check_threads(args.threads);
   Scenario s;
   if (args.scale) {
     // Validate the base scenario as given, then scale it: 200 robots do not fit the paper's arena.
@@ -37,7 +40,7 @@ int bench(const BenchArgs& args) {
     s = args.scenario.build();
   }
   std::vector<double> speeds;
-  for (int k = 0; k < args.repeats; ++k) speeds.push_back(measure_speed(s, args.sim_seconds, static_cast<std::uint64_t>(k)));
+  for (int k = 0; k < args.repeats; ++k) speeds.push_back(measure_speed(s, args.sim_seconds, static_cast<std::uint64_t>(k), args.threads));
   std::vector<double> sorted = speeds;
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
@@ -47,6 +50,7 @@ int bench(const BenchArgs& args) {
   j["controller"] = s.controller;
   j["robots"] = s.robots.count;
   j["pucks"] = s.pucks.count;
+  j["threads"] = args.threads;
   j["arena_m"] = {s.arena.width_m, s.arena.height_m};
   j["sim_seconds"] = args.sim_seconds;
   j["repeats"] = args.repeats;
@@ -60,11 +64,12 @@ int bench(const BenchArgs& args) {
 
 Action add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Measure simulated robot-seconds per wall-clock second (one core)");
+  CLI::App* cmd = app.add_subcommand("bench", "Measure simulated robot-seconds per wall-clock second");
   args->scenario.add_to(*cmd, false);
   cmd->add_option("--sim-seconds", args->sim_seconds, "Simulated seconds per repeat")->type_name("S");
   cmd->add_option("--repeats", args->repeats, "Repeats; the median is reported")->type_name("K");
   cmd->add_flag("--scale", args->scale, "Scale arena area and puck count with the robots (paper densities)");
+  add_threads_option(*cmd, args->threads);
   return [args] { return bench(*args); };
 }
 

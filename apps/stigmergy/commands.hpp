@@ -23,6 +23,11 @@ Action add_sweep_command(CLI::App& app);
 // argv: the command line as typed, handed on to stigmergy-view.
 Action add_view_command(CLI::App& app, int argc, char** argv);
 
+// --threads T (run, bench): the threads each step is spread over; checked by check_threads (bad input:
+// outside [1, kMaxThreads]).
+void add_threads_option(CLI::App& app, int& threads);
+void check_threads(int threads);
+
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.
 struct ScenarioOptions {
   std::string scenario_file;

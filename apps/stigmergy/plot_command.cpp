@@ -17,6 +17,7 @@ struct PlotArgs {
   std::vector<int> snapshot_minutes;
   bool snapshot_sensors = false;
   std::string snapshot_formats = "png,svg";
+  int snapshot_width_px = 0;
 };
 
 int plot(const PlotArgs& args) {
@@ -26,6 +27,10 @@ int plot(const PlotArgs& args) {
     if (m < 0) throw InputError(Problem{"--snapshots", "", fmt::format("{}", m), "minutes from 0"});
   options.snapshot_formats = parse_image_formats(args.snapshot_formats, "--snapshot-formats");
   options.snapshot_style.sensors = args.snapshot_sensors;
+  if (args.snapshot_width_px != 0 && (args.snapshot_width_px < 200 || args.snapshot_width_px > 8000))
+    throw InputError(Problem{"--snapshot-width", "", fmt::format("{}", args.snapshot_width_px),
+                             "0 (automatic) or 200 to 8000 pixels"});
+  options.snapshot_style.width_px = args.snapshot_width_px;
   for (const std::string& note : plot_output_dir(args.dir, options))
     std::fprintf(stderr, "stigmergy: note: %s\n", note.c_str());
   return 0;
@@ -45,6 +50,9 @@ Action add_plot_command(CLI::App& app) {
       ->type_name("M,...");
   cmd->add_flag("--snapshot-sensors", args->snapshot_sensors, "Draw each robot's IR and concentration sectors");
   cmd->add_option("--snapshot-formats", args->snapshot_formats, "png, svg, pdf (default png,svg)")->type_name("LIST");
+  cmd->add_option("--snapshot-width", args->snapshot_width_px,
+                  "Width of the snapshots in pixels, 200 to 8000 (default 0: 800, or up to 4000 for a large arena)")
+      ->type_name("PX");
   return [args] { return plot(*args); };
 }
 

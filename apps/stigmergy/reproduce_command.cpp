@@ -18,6 +18,7 @@ struct ReproduceArgs {
   ScenarioOptions scenario;
   int runs = kReproduceDefaultRuns;
   int jobs = std::max(1u, std::thread::hardware_concurrency());
+  int threads = 1;
   std::string out_dir = "results";
   bool resume = false;
   bool figures = true;
@@ -35,6 +36,7 @@ int reproduce_command(const ReproduceArgs& args) {
   SweepOptions s;
   s.experiment = reproduce_experiment(o);
   s.jobs = args.jobs;
+  s.threads = args.threads;
   s.out_dir = args.out_dir;
   s.resume = args.resume;
   s.check_invariants = args.check_invariants;
@@ -57,6 +59,7 @@ Action add_reproduce_command(CLI::App& app) {
       ->type_name("N");
   cmd->add_option("--jobs", args->jobs, "Worker threads (default: the number of cores); results do not depend on it")
       ->type_name("J");
+  add_threads_option(*cmd, args->threads);  // per run: --jobs x --threads threads in all
   cmd->add_option("--max-minutes", args->scenario.max_minutes,
                   "Cap on simulated minutes; a run reaching it is right-censored")
       ->type_name("M");

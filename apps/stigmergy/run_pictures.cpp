@@ -24,10 +24,17 @@ void PictureOptions::add_to(CLI::App& app) {
                "with their puck counts");
   app.add_option("--snapshot-formats", snapshot_formats, "Formats of the snapshots: png, svg, pdf (default png,svg)")
       ->type_name("LIST");
+  app.add_option("--snapshot-width", snapshot_width_px,
+                 "Width of the snapshots in pixels, 200 to 8000 (default 0: 800, or up to 4000 for a large arena)")
+      ->type_name("PX");
   app.add_option("--trajectory-period", trajectory_period_s,
                  "Seconds of simulated time between the robot poses of trajectory.csv, which report.html replays "
                  "(default 1; 0: no trajectory and no replay)")
       ->type_name("S");
+  app.add_option("--robots-every", robots_every,
+                 "robots.csv: every robot at every N-th record (default 1: every minute), and always at the first and "
+                 "the last; 0: those two only")
+      ->type_name("N");
   app.add_flag("--no-figures", no_figures, "With --out: do not draw curves.png/svg (gnuplot not needed)");
 }
 
@@ -39,6 +46,11 @@ RunPictures::RunPictures(const PictureOptions& options, const Scenario& s, const
                  "needs --out DIR to write the pictures into");
   for (int m : options.snapshot_minutes)
     if (m < 0) problems.add("--snapshots", fmt::format("{}", m), "minutes from 0");
+  if (options.snapshot_width_px != 0 && (options.snapshot_width_px < 200 || options.snapshot_width_px > 8000))
+    problems.add("--snapshot-width", fmt::format("{}", options.snapshot_width_px), "0 (automatic) or 200 to 8000 pixels");
+  if (options.robots_every < 0)
+    problems.add("--robots-every", fmt::format("{}", options.robots_every),
+                 "must be a whole number of records >= 0 (0: only the first and the last)");
   try {
     formats_ = parse_image_formats(options.snapshot_formats, "--snapshot-formats");
   } catch (const InputError& e) {
@@ -67,11 +79,14 @@ void RunPictures::attach(RunOptions& run) {
   auto previous = std::move(run.on_record);
   run.on_record = [this, previous](const World& w, const MinuteRecord& r) {
     if (previous) previous(w, r);
-    append_robots_csv(robots_csv_, w, r.minute);
+    const int every = options_.robots_every;
+    last_robots_.clear();
+    append_robots_csv(r.minute == 0 || (every > 0 && r.minute % every == 0) ? robots_csv_ : last_robots_, w, r.minute);
     const auto& wanted = options_.snapshot_minutes;
     if (std::find(wanted.begin(), wanted.end(), r.minute) == wanted.end()) return;
     SnapshotStyle style;
     style.sensors = options_.snapshot_sensors;
+    style.width_px = options_.snapshot_width_px;
     for (ImageFormat f : formats_)
       snapshots_[snapshot_file_name(r.minute, f)] = render_snapshot(s_, w, r.minute, f, style);
   };
@@ -90,7 +105,7 @@ void RunPictures::write(const RunResult& result, const std::string& out) {
   if (out_dir_.empty()) return;
   namespace fs = std::filesystem;
   const fs::path dir(out);
-  write_file_atomic((dir / "robots.csv").string(), robots_csv_);
+  write_file_atomic((dir / "robots.csv").string(), robots_csv_ + last_robots_);
   if (observe_every_steps_ > 0) {
     write_file_atomic((dir / "trajectory.csv").string(), replay_.trajectory_csv());
     write_file_atomic((dir / "puck_events.csv").string(), replay_.puck_events_csv());

@@ -18,7 +18,9 @@ struct PictureOptions {
   std::vector<int> snapshot_minutes;
   bool snapshot_sensors = false;
   std::string snapshot_formats = "png,svg";
+  int snapshot_width_px = 0;  // 0: automatic (SnapshotStyle)
   double trajectory_period_s = kTrajectoryPeriodS;
+  int robots_every = 1;  // robots.csv at every N-th record, and at the first and the last
   bool no_figures = false;
 
   void add_to(CLI::App& app);
@@ -45,6 +47,7 @@ class RunPictures {
   std::vector<ImageFormat> formats_;
   int observe_every_steps_ = 0;
   std::string robots_csv_ = kRobotsCsvHeader;
+  std::string last_robots_;  // the latest record when it is not one of every N-th
   ReplayRecorder replay_;
   std::map<std::string, std::string> snapshots_;  // file name -> bytes
 };

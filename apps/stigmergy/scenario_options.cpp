@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "stigmergy/controller.hpp"
 #include "stigmergy/error.hpp"
+#include "stigmergy/world.hpp"
 
 namespace stigmergy::cli {
 
@@ -28,6 +29,19 @@ void ScenarioOptions::add_to(CLI::App& app, bool with_seed_and_cap) {
     app.add_option("--max-minutes", max_minutes, "Cap on simulated minutes; a run reaching it is censored")
         ->type_name("M");
   }
+}
+
+void add_threads_option(CLI::App& app, int& threads) {
+  app.add_option("--threads", threads,
+                 fmt::format("Threads each step is spread over, 1 to {} (default 1); the results are the same bits "
+                             "for any number",
+                             kMaxThreads))
+      ->type_name("T");
+}
+
+void check_threads(int threads) {
+  if (threads < 1 || threads > kMaxThreads)
+    throw InputError(Problem{"--threads", "", fmt::format("{}", threads), fmt::format("must be in [1, {}]", kMaxThreads)});
 }
 
 Scenario ScenarioOptions::build() const {

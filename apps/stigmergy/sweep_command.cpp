@@ -23,6 +23,7 @@ constexpr int kMaxReplicates = 100000;
 struct SweepArgs {
   std::string file;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = 1;
   std::string out_dir;
   bool resume = false;
   std::optional<int> replicates;
@@ -48,6 +49,7 @@ int sweep_command(const SweepArgs& args) {
   SweepOptions s;
   s.experiment = std::move(e);
   s.jobs = args.jobs;
+  s.threads = args.threads;
   s.out_dir = args.out_dir.empty() ? (std::filesystem::path("results") / s.experiment.name).string() : args.out_dir;
   s.resume = args.resume;
   s.check_invariants = args.check_invariants;
@@ -67,6 +69,7 @@ Action add_sweep_command(CLI::App& app) {
   cmd->add_option("FILE", args->file, "The experiment file (TOML)")->required()->type_name("FILE");
   cmd->add_option("--jobs", args->jobs, "Worker threads (default: the number of cores); results do not depend on it")
       ->type_name("J");
+  add_threads_option(*cmd, args->threads);  // per run: --jobs x --threads threads in all
   cmd->add_option("--out", args->out_dir, "Output directory (default results/NAME, NAME the experiment's)")
       ->type_name("DIR");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");

@@ -21,6 +21,9 @@ struct MinuteRecord {
 
 struct RunOptions {
   std::uint64_t run = 0;  // the run number: with scenario.seed it derives every generator
+  // Threads that each step's per-robot stages are spread over (StepThreads): the same bits for any number,
+  // in [1, kMaxThreads]. Worth more than 1 from a few hundred robots on.
+  int threads = 1;
   // Check the world's invariants after every step; a violation throws InvariantViolation. On by default in
   // Debug builds (the sanitizer suite runs every test with it), off in Release for speed.
   bool check_invariants = kInvariantsByDefault;
@@ -52,7 +55,8 @@ namespace stigmergy {
 // (for benchmarks of how the cost per robot grows).
 Scenario scale_to_robots(const Scenario& base, int robots);
 
-// Simulated robot-seconds per wall-clock second of `sim_seconds` of stepping (SPEC 8), one measurement.
-double measure_speed(const Scenario& s, double sim_seconds, std::uint64_t run = 0);
+// Simulated robot-seconds per wall-clock second of `sim_seconds` of stepping (SPEC 8) on `threads`
+// threads, one measurement.
+double measure_speed(const Scenario& s, double sim_seconds, std::uint64_t run = 0, int threads = 1);
 
 }  // namespace stigmergy

@@ -23,7 +23,8 @@ const char* extension(ImageFormat format);  // "png", "svg", "pdf"
 std::vector<ImageFormat> parse_image_formats(const std::string& list, const std::string& option);
 
 struct SnapshotStyle {
-  int width_px = 800;    // of the PNG; SVG and PDF use the same size in points
+  int width_px = 0;      // of the PNG (SVG and PDF: the same in points), clamped to [200, 8000]; 0: 800, or up
+                         // to 4,000 for a large arena, so that a robot is at least 3 px in radius
   bool sensors = false;  // each robot's IR sectors (reach R + ir_range, filled when they see something) and
                          // its concentration sectors (to the walls, with N_i)
 };
@@ -44,6 +45,10 @@ struct SnapshotFrame {
   double y_px(double y_m) const { return top + (arena_height_m - y_m) * px_per_m; }
 };
 SnapshotFrame snapshot_frame(const Scenario& s, const SnapshotStyle& style = {});
+// The width a snapshot is drawn at (SnapshotStyle::width_px, or the automatic one). Below 6 px of robot
+// radius the arena is drawn as a swarm: robots as discs with their heading, pucks coloured by the size of
+// their cluster (2-4, 5-9, 10-24, 25-99, 100+), no puck outlines, stack counts or robot numbers.
+int snapshot_width_px(const Scenario& s, const SnapshotStyle& style = {});
 
 // "snapshot-06.png": the minute zero-padded to two digits (more when needed), so that files sort by time.
 std::string snapshot_file_name(int minute, ImageFormat format);

@@ -45,6 +45,7 @@ struct ReproduceOptions {
   Scenario base;  // validated; its seed is the base seed and measure.max_minutes the cap
   int runs = kReproduceDefaultRuns;
   int jobs = 1;
+  int threads = 1;  // per run (SweepOptions::threads)
   std::string out_dir = "results";
   bool resume = false;
   bool check_invariants = kInvariantsByDefault;  // after every step of every run (RunOptions)

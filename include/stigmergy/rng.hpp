@@ -20,6 +20,7 @@ class Rng {
   bool coin() { return (engine_() >> 63) != 0; }
   // Uniform integer in [0, n), by rejection (no modulo bias).
   std::uint64_t below(std::uint64_t n);
+  bool operator==(const Rng&) const = default;  // the same state: the same draws from here on
 
  private:
   std::mt19937_64 engine_;

@@ -108,6 +108,9 @@ struct SweepProgress {
 struct SweepOptions {
   Experiment experiment;
   int jobs = 1;
+  // Threads each run's steps are spread over (RunOptions::threads): jobs x threads threads in all. The results
+  // are the same bits for any split; many small runs go fastest as jobs, a few large ones as threads.
+  int threads = 1;
   std::string out_dir;
   bool resume = false;
   bool check_invariants = kInvariantsByDefault;

@@ -71,6 +71,46 @@ struct CellGrid {
   static int clamp_index(int i, int n) { return i < 0 ? 0 : i >= n ? n - 1 : i; }
 };
 
+// The floor pucks filed by rows of square cells for the concentration detectors (eq. 1, issue 11): each
+// row's pucks lie in one run of slots sorted by x (so in column order), and cell_start gives where each
+// cell's run begins, so that the pucks of a row left of any x are one slice, found from its cell. A
+// detector then counts the pucks surely inside a sector by such slices and tests only those its edges
+// pass near: its cost grows with the square root of the puck count, not with the count. The pucks move only
+// when taken or laid down; an event shifts the rest of its row by one slot, and a row that outgrows its
+// slack is refiled with the rest (a few times per run). Fixed capacity: nothing allocates after make_world.
+struct PuckRows {
+  double row_m = 1.0, inv_row = 1.0;    // row height
+  double cell_m = 1.0, inv_cell = 1.0;  // cell width, a fraction of the height: cells only locate an x
+  int cols = 1, rows = 1;
+  // Every filed puck lies in this box: the arena, widened to any puck beyond it (the border cells reach it).
+  double x_lo_m = 0.0, x_hi_m = 1.0, y_lo_m = 0.0, y_hi_m = 1.0;
+  std::vector<int> row_begin;   // rows + 1: row r owns slots [row_begin[r], row_begin[r + 1])
+  std::vector<int> cell_start;  // rows x (cols + 1): [r * (cols + 1) + c] = first slot of cell (r, c);
+                                // [r * (cols + 1) + cols] = the end of row r's filed pucks
+  std::vector<int> rows_below;  // rows + 1: floor pucks filed in rows below r
+  std::vector<double> row_edge; // rows + 1: row r spans y in [row_edge[r], row_edge[r + 1]] (the border rows
+                                // reach the box)
+  std::vector<double> x, y;     // per slot: the puck's position (the same doubles as World::puck_x/y)
+  std::vector<int> puck;        // per slot: which puck
+  std::vector<int> slot_of;     // per puck: its slot, -1 when not on the floor
+
+  int column(double x_m) const { return clamp_cell(x_m * inv_cell, cols); }
+  int row(double y_m) const { return clamp_cell(y_m * inv_row, rows); }
+  int start(int r, int c) const { return cell_start[static_cast<std::size_t>(r) * (cols + 1) + c]; }
+  // Sizes the grid and the slots for `pucks` pucks in the arena, and files every floor puck.
+  void reset(double width_m, double height_m, const std::vector<double>& puck_x, const std::vector<double>& puck_y,
+             const std::vector<int>& holder);
+  // Refiles every floor puck, with fresh slack in every row (capacity as sized by reset).
+  void refile(const std::vector<double>& puck_x, const std::vector<double>& puck_y, const std::vector<int>& holder);
+  // Files a floor puck; false when its row has no free slot (then refile()).
+  bool insert(int p, double x_m, double y_m);
+  void remove(int p);
+
+ private:
+  // Truncation, clamped to the border cells; NaN goes to cell 0 rather than undefined behaviour.
+  static int clamp_cell(double v, int n) { return v >= 1.0 ? (v < n ? static_cast<int>(v) : n - 1) : 0; }
+};
+
 // Constants derived once from the scenario (like MuJoCo's compiled model); never changed by step().
 struct Derived {
   int steps_per_decision = 10;
@@ -79,6 +119,12 @@ struct Derived {
   double ir_reach_m = 0.108;                   // R + ir_range: sector radius from the centre
   std::array<double, kSectors> sector_lo_x{}, sector_lo_y{};  // sector edges in the robot frame
   std::array<double, kSectors> sector_hi_x{}, sector_hi_y{};
+  // The distinct sector edges, bit for bit (neighbouring sectors share one: S1's lo is S2's hi), and each
+  // sector's two among them: the concentration detectors walk each edge once.
+  int edge_count = 0;
+  std::array<double, 2 * kSectors> edge_x{}, edge_y{};
+  std::array<int, kSectors> sector_lo_edge{}, sector_hi_edge{};
+  double min_sin_span = 1.0;                   // the smallest |sin| of a sector's span
   double scoop_reach_m = 0.051;                // R + r_puck: scoop centre ahead of the robot centre
   double scoop_tolerance2 = 0.0;               // squared
   double microswitch_reach2 = 0.0;             // squared (2 r + tolerance)^2
@@ -129,6 +175,25 @@ struct RobotControl {
   Rng rng;
 };
 
+inline constexpr int kMaxThreads = 256;  // StepThreads (step.hpp)
+
+// What step()'s parallel stages leave for its serial ones, robot by robot. Read in the same step and never
+// after: scratch, not state (sized by make_world, so that step() never allocates).
+struct StepScratch {
+  std::vector<int> robot_cell;             // the robot-grid cell each robot moved into
+  std::vector<std::uint8_t> overlaps;      // contacts: a robot of higher index overlaps it
+  std::vector<int> scoop;                  // gripper: the floor puck that fits its scoop, or -1
+  std::vector<std::uint8_t> closes;        // gripper: its microswitch closes
+  std::vector<std::int64_t> recheck_step;  // gripper: the step in which a puck near its scoop was taken or laid
+  std::vector<int> moved;                  // contacts: robots pushed since the robot grid was last updated
+  std::vector<std::uint8_t> is_moved;
+  struct alignas(64) Chunk {               // one per thread: its share of the move stage
+    double travel_m = 0.0;
+    std::int64_t wall_contacts = 0;
+  };
+  std::vector<Chunk> chunks;               // kMaxThreads
+};
+
 struct Counters {
   std::int64_t pickups = 0;
   std::int64_t drops = 0;
@@ -146,8 +211,10 @@ struct World {
   std::vector<double> puck_x, puck_y;
   std::vector<int> puck_holder;  // robot index or kFloor
   CellGrid puck_grid;            // floor pucks only: scoop, microswitch, clusters
+  PuckRows puck_rows;            // floor pucks only: the concentration detectors
   CellGrid robot_grid;           // robots: IR sensing and contacts
   Counters counters;
+  StepScratch scratch;
 };
 
 // A world at time 0: pucks laid out, robots at their poses with fresh controllers and generators derived
@@ -155,6 +222,16 @@ struct World {
 World make_world(const Scenario& scenario, std::uint64_t run = 0);
 
 Derived derive(const Scenario& scenario);
+
+// Floor pucks change only through these, which keep the puck grid and the detectors' rows in step with
+// puck_holder (Rule 1 takes a puck; Rule 2 lays one down at (x, y)).
+void take_puck(World& w, int puck, int robot);
+void lay_puck(World& w, int puck, double x_m, double y_m);
+// Moves a floor puck by hand (the viewer's edits): outside step(), which never moves a floor puck.
+void move_floor_puck(World& w, int puck, double x_m, double y_m);
+// Files every floor puck anew from puck_x, puck_y and puck_holder (after make_world, for worlds assembled by
+// hand or read from files).
+void file_floor_pucks(const Scenario& s, World& w);
 
 // The scoop centre g of a robot: R + r_puck ahead of its centre (SPEC 2).
 inline void gripper_point(const Derived& d, const Robot& r, double& gx, double& gy) {

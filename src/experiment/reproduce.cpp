@@ -51,6 +51,7 @@ ReproduceOutcome reproduce(const ReproduceOptions& o) {
   SweepOptions s;
   s.experiment = reproduce_experiment(o);
   s.jobs = o.jobs;
+  s.threads = o.threads;
   s.out_dir = o.out_dir;
   s.resume = o.resume;
   s.check_invariants = o.check_invariants;

@@ -8,6 +8,7 @@ namespace stigmergy {
 
 RunResult run_experiment(const Scenario& s, const RunOptions& options) {
   World w = make_world(s, options.run);
+  StepThreads threads(options.threads);
   if (options.check_invariants) {
     if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
   }
@@ -19,7 +20,7 @@ RunResult run_experiment(const Scenario& s, const RunOptions& options) {
   for (int minute = 0;; ++minute) {
     if (minute > 0) {
       for (int k = 0; k < w.derived.steps_per_record; ++k) {
-        step(s, w);
+        step(s, w, threads);
         if (observe_every > 0 && w.step % observe_every == 0) options.on_observe(w);
         if (options.check_invariants) {
           if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);

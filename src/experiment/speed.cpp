@@ -18,11 +18,12 @@ Scenario scale_to_robots(const Scenario& base, int robots) {
   return s;
 }
 
-double measure_speed(const Scenario& s, double sim_seconds, std::uint64_t run) {
+double measure_speed(const Scenario& s, double sim_seconds, std::uint64_t run, int threads) {
   World w = make_world(s, run);
+  StepThreads team(threads);
   const auto steps = static_cast<std::int64_t>(std::llround(sim_seconds / s.motion.dt_s));
   const auto start = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < steps; ++k) step(s, w);
+  for (std::int64_t k = 0; k < steps; ++k) step(s, w, team);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return static_cast<double>(s.robots.count) * w.time_s / wall_s;
 }

@@ -20,6 +20,7 @@
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/staged_output.hpp"
+#include "stigmergy/world.hpp"
 
 namespace stigmergy {
 
@@ -34,6 +35,8 @@ void check_options(const SweepOptions& o) {
   std::vector<Problem> problems;
   if (o.jobs < 1 || o.jobs > kMaxJobs)
     problems.push_back({"--jobs", "", fmt::format("{}", o.jobs), fmt::format("must be in [1, {}]", kMaxJobs)});
+  if (o.threads < 1 || o.threads > kMaxThreads)
+    problems.push_back({"--threads", "", fmt::format("{}", o.threads), fmt::format("must be in [1, {}]", kMaxThreads)});
   if (o.out_dir.empty()) problems.push_back({"--out", "", "\"\"", "must name a directory"});
   if (!problems.empty()) throw InputError(problems);
 }
@@ -233,6 +236,7 @@ SweepOutcome sweep(const SweepOptions& o) {
   ctx.scenarios = &scenarios;
   ctx.seeds = &seeds;
   ctx.check_invariants = o.check_invariants;
+  ctx.threads = o.threads;
   ctx.stop = o.stop;
   ctx.abort = &pump.failed();
   ctx.tick_period_s = o.progress_period_s;

@@ -57,7 +57,7 @@ class ThreadRunner final : public SweepRunner {
           const double cpu_start = thread_cpu_s();
           SweepRun r;
           const bool done = execute_run((*ctx.scenarios)[t.point], (*ctx.seeds)[t.point][t.replicate], t.point,
-                                        t.replicate, ctx.check_invariants, stopping, r);
+                                        t.replicate, ctx.check_invariants, stopping, r, ctx.threads);
           simulation_s += seconds_since(start);
           simulation_cpu_s += thread_cpu_s() - cpu_start;
           if (!done) break;
@@ -109,12 +109,13 @@ class ThreadRunner final : public SweepRunner {
 std::unique_ptr<SweepRunner> thread_runner(int jobs) { return std::make_unique<ThreadRunner>(jobs); }
 
 bool execute_run(const Scenario& scenario, std::uint64_t seed, int point, int replicate, bool check_invariants,
-                 const std::function<bool()>& stopping, SweepRun& out) {
+                 const std::function<bool()>& stopping, SweepRun& out, int threads) {
   Scenario s = scenario;
   s.seed = seed;
   RunOptions ro;
   ro.run = 0;  // the whole stream is in the seed: `stigmergy run --seed` repeats it
   ro.check_invariants = check_invariants;
+  ro.threads = threads;
   ro.on_record = [&](const World&, const MinuteRecord&) {
     if (stopping && stopping()) throw Abandoned{};
   };

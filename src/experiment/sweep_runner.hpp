@@ -23,6 +23,7 @@ struct RunnerContext {
   const std::vector<Scenario>* scenarios = nullptr;           // by point
   const std::vector<std::vector<std::uint64_t>>* seeds = nullptr;  // [point][replicate]
   bool check_invariants = false;
+  int threads = 1;  // per run
   const std::atomic<bool>* stop = nullptr;   // asked to stop: abandon the current runs, take no new one
   const std::atomic<bool>* abort = nullptr;  // the journal failed: stop likewise
   // A finished run; called from any worker thread, never twice for one task. It hands the run to the journal
@@ -52,6 +53,6 @@ std::unique_ptr<SweepRunner> thread_runner(int jobs);
 // One run of a sweep: exactly `stigmergy run` with this scenario and seed (run 0 of the seed's streams).
 // Returns false, leaving `out` unset, when `stopping` turned true at a minute record and the run was abandoned.
 bool execute_run(const Scenario& scenario, std::uint64_t seed, int point, int replicate, bool check_invariants,
-                 const std::function<bool()>& stopping, SweepRun& out);
+                 const std::function<bool()>& stopping, SweepRun& out, int threads = 1);
 
 }  // namespace stigmergy

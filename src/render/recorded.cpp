@@ -151,10 +151,7 @@ World recorded_world(const Scenario& s, const std::string& dir, int minute) {
       throw InputError(Problem{pucks.path, "held_by", fmt::format("{}", w.puck_holder[p]),
                                fmt::format("a robot of robots.csv at minute {} or -1", minute)});
   // The grids as make_world sizes them: the cluster count and the IR sectors read them.
-  const int n = static_cast<int>(w.puck_x.size());
-  w.puck_grid.reset(s.arena.width_m, s.arena.height_m, w.derived.puck_cell_m, n);
-  for (int p = 0; p < n; ++p)
-    if (w.puck_holder[p] == kFloor) w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
+  file_floor_pucks(s, w);
   const int m = static_cast<int>(w.robots.size());
   w.robot_grid.reset(s.arena.width_m, s.arena.height_m,
                      std::max(2.0 * s.robots.radius_m, w.derived.ir_reach_m + s.robots.radius_m), m);

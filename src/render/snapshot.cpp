@@ -42,6 +42,16 @@ constexpr double kTitleBandPx = 48.0;   // at width 800: the title line
 constexpr double kBottomBandPx = 40.0;  // the scale bar and the legend
 constexpr double kSideMarginPx = 24.0;
 constexpr int kMinWidthPx = 200, kMaxWidthPx = 8000;  // beyond: unreadable, or a PNG of hundreds of MB
+// The automatic width gives a robot this radius in pixels, from 800 up to kAutoMaxWidthPx (a 4,000 px PNG of
+// a 64 m arena is a few MB and shows every pile).
+constexpr double kAutoRobotPx = 3.0;
+constexpr int kAutoMaxWidthPx = 4000;
+// Below this radius in pixels a robot is drawn as a disc with its heading, without gripper or number, and
+// the pucks without outline, coloured by the size of their cluster (a swarm: thousands of clusters).
+constexpr double kSwarmRobotPx = 6.0;
+// Cluster sizes of the swarm drawing's colours (with 1: single pucks, grey).
+constexpr int kSwarmClassLow[] = {2, 5, 10, 25, 100};
+constexpr Rgb kSwarmClassColours[] = {{158, 202, 225}, {66, 146, 198}, {8, 81, 156}, {253, 141, 60}, {189, 0, 38}};
 constexpr Rgb kWallColour{47, 47, 47};
 constexpr Rgb kInk{40, 44, 52};
 constexpr Rgb kRobotOutline{43, 52, 64};
@@ -145,6 +155,32 @@ void draw_puck(cairo_t* cr, double x, double y, double r, Rgb fill, double line)
 
 Rgb colour_of(int index) { return index < 0 ? kSingletonColour : kClusterColours[index % std::size(kClusterColours)]; }
 
+// The swarm drawing's colour class of a cluster of `size` pucks: -1 for a single puck.
+int swarm_class(int size) {
+  int c = -1;
+  for (int k = 0; k < static_cast<int>(std::size(kSwarmClassLow)); ++k)
+    if (size >= kSwarmClassLow[k]) c = k;
+  return c;
+}
+Rgb swarm_colour(int c) { return c < 0 ? kSingletonColour : kSwarmClassColours[c]; }
+
+// Per puck, the swarm colour class of its cluster (held pucks: single).
+std::vector<int> swarm_classes(const Scenario& s, const World& w) {
+  const std::vector<int> label = cluster_labels(s, w);
+  std::vector<int> size(label.size(), 0);
+  for (int l : label) ++size[l];
+  std::vector<int> out(label.size());
+  for (std::size_t p = 0; p < label.size(); ++p) out[p] = swarm_class(size[label[p]]);
+  return out;
+}
+
+// Pucks grouped by colour index (-1 first), each group in index order: one pass, however many colours.
+std::vector<std::vector<int>> by_colour(const std::vector<int>& colour, int colours) {
+  std::vector<std::vector<int>> groups(colours + 1);
+  for (std::size_t p = 0; p < colour.size(); ++p) groups[colour[p] + 1].push_back(static_cast<int>(p));
+  return groups;
+}
+
 void draw_concentration_sectors(cairo_t* cr, const Scenario& s, const World& w, int i, const Page& page) {
   const Robot& r = w.robots[i];
   const double far = std::hypot(s.arena.width_m, s.arena.height_m);
@@ -241,6 +277,58 @@ void draw_robot(cairo_t* cr, const Scenario& s, const World& w, int i, const Pag
           true);
 }
 
+// A robot of a swarm: its disc and heading (the gripper and the number would be a pixel or two).
+void draw_swarm_robot(cairo_t* cr, const Scenario& s, const World& w, int i, const Page& page) {
+  const Robot& r = w.robots[i];
+  const double R = s.robots.radius_m;
+  const double px = 1.0 / page.ppm * page.unit;
+  cairo_new_path(cr);
+  cairo_arc(cr, r.x_m, r.y_m, R, 0.0, 2.0 * std::numbers::pi);
+  set_rgb(cr, kRobotOutline);
+  cairo_fill(cr);
+  cairo_move_to(cr, r.x_m, r.y_m);
+  cairo_line_to(cr, r.x_m + 1.6 * R * r.cos_theta, r.y_m + 1.6 * R * r.sin_theta);
+  set_rgb(cr, kRobotOutline);
+  cairo_set_line_width(cr, std::max(0.5 * px, 0.35 * R));
+  cairo_stroke(cr);
+  if (r.held_puck >= 0) {
+    cairo_new_path(cr);
+    cairo_arc(cr, w.puck_x[r.held_puck], w.puck_y[r.held_puck], s.pucks.radius_m, 0.0, 2.0 * std::numbers::pi);
+    set_rgb(cr, kSingletonColour);
+    cairo_fill(cr);
+  }
+}
+
+// The key of the swarm drawing: single pucks and the cluster sizes by colour.
+void draw_swarm_key(cairo_t* cr, const Page& page, double y) {
+  const double size = 12.0 * page.unit, r = 6.0 * page.unit;
+  double x = page.width - page.left;
+  auto key = [&](const std::string& label, Rgb fill) {
+    cairo_save(cr);
+    cairo_set_font_size(cr, size);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, label.c_str(), &e);
+    cairo_restore(cr);
+    x -= e.x_advance;
+    text_at(cr, x, y, label, size, kInk, 0.0);
+    x -= r + 5.0 * page.unit;
+    cairo_new_path(cr);
+    cairo_arc(cr, x, y, r, 0.0, 2.0 * std::numbers::pi);
+    set_rgb(cr, fill);
+    cairo_fill(cr);
+    x -= r + 14.0 * page.unit;
+  };
+  key("single", kSingletonColour);
+  const int classes = static_cast<int>(std::size(kSwarmClassLow));
+  for (int c = classes - 1; c >= 0; --c) {
+    const std::string label = c + 1 < classes ? fmt::format("{}-{}", kSwarmClassLow[c], kSwarmClassLow[c + 1] - 1)
+                                              : fmt::format("{}+", kSwarmClassLow[c]);
+    key(label, swarm_colour(c));
+  }
+  key("pucks per cluster:", kFloorColour);
+}
+
 void draw_legend(cairo_t* cr, const Scenario& s, const Page& page) {
   const double y = page.top + s.arena.height_m * page.ppm + 0.5 * kBottomBandPx * page.unit;
   // Scale bar: 10 cm, at the arena's left edge.
@@ -283,6 +371,10 @@ void draw_legend(cairo_t* cr, const Scenario& s, const Page& page) {
     cairo_restore(cr);
     x -= r + 16.0 * page.unit;
   };
+  if (s.robots.radius_m * page.ppm < kSwarmRobotPx) {
+    draw_swarm_key(cr, page, y);
+    return;
+  }
   key("single puck", kSingletonColour);
   key("3rd", kClusterColours[2]);
   key("2nd", kClusterColours[1]);
@@ -313,39 +405,56 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
   if (style.sensors)
     for (int i = 0; i < robots; ++i) draw_concentration_sectors(cr, s, w, i, page);
 
+  // A swarm (robots a few pixels wide): pucks coloured by the size of their cluster, robots as discs.
+  const bool swarm = s.robots.radius_m * page.ppm < kSwarmRobotPx;
   // Each cluster's single-linkage reach (half the cluster distance around each puck) as one faint region:
-  // touching halos are what makes pucks one cluster. One path per cluster, filled once, so that overlaps do
+  // touching halos are what makes pucks one cluster. One path per colour, filled once, so that overlaps do
   // not darken.
-  const std::vector<int> colour = cluster_colour_index(s, w);
+  const std::vector<int> colour = swarm ? swarm_classes(s, w) : cluster_colour_index(s, w);
   const int colours = colour.empty() ? 0 : *std::max_element(colour.begin(), colour.end()) + 1;
+  const std::vector<std::vector<int>> groups = by_colour(colour, colours);
+  auto fill_of = [&](int c) { return swarm ? swarm_colour(c) : colour_of(c); };
   const double halo = 0.5 * s.measure.cluster_distance_m;
   for (int c = 0; c < colours; ++c) {
     cairo_new_path(cr);
-    for (std::size_t p = 0; p < colour.size(); ++p) {
-      if (colour[p] != c) continue;
+    for (int p : groups[c + 1]) {
       cairo_new_sub_path(cr);
       cairo_arc(cr, w.puck_x[p], w.puck_y[p], halo, 0.0, 2.0 * std::numbers::pi);
     }
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    set_rgb(cr, colour_of(c), 0.16);
+    set_rgb(cr, fill_of(c), swarm ? 0.3 : 0.16);
     cairo_fill(cr);
   }
 
-  // Floor pucks; a stack is drawn as offset coins with its count, since its pucks would hide one another.
   const double rp = s.pucks.radius_m;
-  for (const std::vector<int>& stack : stacks_of(s, w)) {
-    const double step = 2.5 * px;
-    for (std::size_t k = 0; k < stack.size(); ++k) {
-      const int p = stack[k];
-      const double lift = static_cast<double>(k) * step;
-      draw_puck(cr, w.puck_x[p] + lift, w.puck_y[p] + lift, rp, colour_of(colour[p]), 1.0 * px);
+  if (swarm) {
+    // Floor pucks as plain discs, one path per colour (a pile's pucks overlap: the pile shows as a blot).
+    for (int c = -1; c < colours; ++c) {
+      cairo_new_path(cr);
+      for (int p : groups[c + 1]) {
+        if (w.puck_holder[p] != kFloor) continue;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, w.puck_x[p], w.puck_y[p], rp, 0.0, 2.0 * std::numbers::pi);
+      }
+      set_rgb(cr, fill_of(c));
+      cairo_fill(cr);
     }
-    if (stack.size() > 1) {
-      const int top = stack.back();
-      const double lift = static_cast<double>(stack.size() - 1) * step;
-      double x = w.puck_x[top] + lift + 1.05 * rp, y = w.puck_y[top] + lift + 1.05 * rp;
-      cairo_user_to_device(cr, &x, &y);
-      text_at(cr, x, y, fmt::format("×{}", stack.size()), 11.0 * page.unit, kInk, 0.0, true);
+  } else {
+    // Floor pucks; a stack is drawn as offset coins with its count, since its pucks would hide one another.
+    for (const std::vector<int>& stack : stacks_of(s, w)) {
+      const double step = 2.5 * px;
+      for (std::size_t k = 0; k < stack.size(); ++k) {
+        const int p = stack[k];
+        const double lift = static_cast<double>(k) * step;
+        draw_puck(cr, w.puck_x[p] + lift, w.puck_y[p] + lift, rp, colour_of(colour[p]), 1.0 * px);
+      }
+      if (stack.size() > 1) {
+        const int top = stack.back();
+        const double lift = static_cast<double>(stack.size() - 1) * step;
+        double x = w.puck_x[top] + lift + 1.05 * rp, y = w.puck_y[top] + lift + 1.05 * rp;
+        cairo_user_to_device(cr, &x, &y);
+        text_at(cr, x, y, fmt::format("×{}", stack.size()), 11.0 * page.unit, kInk, 0.0, true);
+      }
     }
   }
 
@@ -358,7 +467,7 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
 
   if (style.sensors)
     for (int i = 0; i < robots; ++i) draw_ir_sectors(cr, s, w, i, page);
-  for (int i = 0; i < robots; ++i) draw_robot(cr, s, w, i, page);
+  for (int i = 0; i < robots; ++i) (swarm ? draw_swarm_robot : draw_robot)(cr, s, w, i, page);
 
   cairo_identity_matrix(cr);
   draw_legend(cr, s, page);
@@ -432,14 +541,22 @@ std::vector<int> cluster_colour_index(const Scenario& s, const World& w) {
   return out;
 }
 
+int snapshot_width_px(const Scenario& s, const SnapshotStyle& style) {
+  if (style.width_px > 0) return std::clamp(style.width_px, kMinWidthPx, kMaxWidthPx);
+  // Auto: 800, or wide enough for a robot of kAutoRobotPx, up to kAutoMaxWidthPx.
+  const double margins = 2.0 * kSideMarginPx;
+  const double wanted = kAutoRobotPx / s.robots.radius_m * s.arena.width_m + margins;
+  return static_cast<int>(std::clamp(std::ceil(wanted), 800.0, static_cast<double>(kAutoMaxWidthPx)));
+}
+
 SnapshotFrame snapshot_frame(const Scenario& s, const SnapshotStyle& style) {
-  const Page page = Page::of(s, std::clamp(style.width_px, kMinWidthPx, kMaxWidthPx));
+  const Page page = Page::of(s, snapshot_width_px(s, style));
   return {page.width, page.height, page.left, page.top, page.ppm, s.arena.height_m};
 }
 
 std::string render_snapshot(const Scenario& s, const World& w, int minute, ImageFormat format,
                             const SnapshotStyle& style) {
-  const Page page = Page::of(s, std::clamp(style.width_px, kMinWidthPx, kMaxWidthPx));
+  const Page page = Page::of(s, snapshot_width_px(s, style));
   std::string bytes;
   SurfacePtr surface;
   switch (format) {

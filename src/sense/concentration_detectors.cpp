@@ -1,17 +1,185 @@
 // Puck-concentration detectors (paper eq. 1): D_i = N_i / n, each sector seeing the whole arena.
+//
+// N_i is the number of floor pucks p with cross(lo_i, p - c) >= 0 and cross(p - c, hi_i) > 0 (c the robot's
+// centre, lo_i and hi_i the sector's edges): two half-planes whose intersection is the sector, since a
+// sector spans less than 180 degrees. Counted through the puck rows (world.hpp), the same predicate decides
+// every puck that lies near an edge, and a puck farther than kMargin from both edges' lines cannot be
+// decided otherwise by rounding: so the counts are exactly those of the loop over every puck.
+//
+// The count of a sector splits by rows of cells: the rows above the apex, those below, and the one or two
+// rows at the apex. Above the apex, the part of the sector in a row is bounded by the edges that point up:
+// with L_e(r) the pucks of row r on the closed left of edge e's line and T(r) all pucks of row r,
+//   both edges up:   L_lo(r) - L_hi(r)   (the left of hi lies inside the left of lo above the apex)
+//   only lo up:      L_lo(r)
+//   only hi up:      T(r) - L_hi(r)
+//   neither:         0
+// and the same below the apex with "down". So each edge's line is walked once through the rows on its side,
+// summing L_e, and every sector shares the edges it has in common with its neighbours. A row's L_e is the
+// pucks of the cells wholly left of the line's crossing (a difference of two offsets) plus the pucks of the
+// cells it crosses, tested. The apex rows are counted sector by sector: cells wholly inside at once, the
+// others tested.
+#include "sense/concentration_detectors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "sense/sectors.hpp"
 #include "stigmergy/sensors.hpp"
 
 namespace stigmergy {
 
-std::array<double, kSectors> concentration_detectors(const Scenario& s, const World& w, int robot) {
+namespace {
+
+// In metres of cross product (the edges are unit vectors, so it is the distance to the line): far above the
+// rounding of any cross product in an arena of up to 1000 m (1e-12), far below any puck spacing.
+constexpr double kMargin = 1e-7;
+// Rows whose pucks may lie nearer than this above or below the apex are counted sector by sector: in the
+// others, no puck lies within kMargin of two edges' lines at once, so the nesting above holds puck by puck.
+constexpr double kApexGap = 1e-6;
+// Sectors narrower than this (or this close to 180 degrees), by the sine of their span, are counted sector
+// by sector in every row: their edges' lines are too close for kApexGap to keep them apart.
+constexpr double kMinSinSpan = 1e-4;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Box {
+  double cx, cy;        // the apex
+  double max_px;        // the largest |x - cx| of any filed puck
+};
+
+// Floor pucks in slots [a, b) inside sector (lo, hi): exactly the reference predicate.
+int count_in_sector(const PuckRows& g, int a, int b, double lo_x, double lo_y, double hi_x, double hi_y, double cx,
+                    double cy) {
+  int n = 0;
+  for (int q = a; q < b; ++q) {
+    const double px = g.x[q] - cx, py = g.y[q] - cy;
+    n += (cross(lo_x, lo_y, px, py) >= 0.0) & (cross(px, py, hi_x, hi_y) > 0.0);
+  }
+  return n;
+}
+
+double row_bottom(const PuckRows& g, int r) { return g.row_edge[r]; }
+double row_top(const PuckRows& g, int r) { return g.row_edge[r + 1]; }
+int pucks_in_rows(const PuckRows& g, int first, int last) {  // rows first..last, inclusive
+  return first > last ? 0 : g.rows_below[last + 1] - g.rows_below[first];
+}
+
+// The sum over the rows on u's side of the apex zone (above zone_top if u points up, below zone_bottom if it
+// points down) of the floor pucks on the closed left of the line through the apex along u.
+//
+// In row r the line runs from x = cx + k dy to cx + k dy' over the row's height (dy, dy' its bottom and top
+// relative to the apex). A puck left of that range by mu lies on the line's left by at least kMargin if u
+// points up (on its right if u points down), a puck right of it by mu on the other side, so the reference
+// predicate agrees with its side. The row is sorted by x: the pucks before the range are counted by their
+// number, those after it likewise, and only those within it are tested, found from the cell where the range
+// starts. Going away from the apex the line moves towards u_x: once past the box it stays past it.
+template <bool kUp>
+int walk_rows(const PuckRows& g, const Box& b, double ux, double uy, int first) {
+  const double k = ux / uy, mu = kMargin / std::abs(uy);
+  const double inv = g.inv_cell, last_col = g.cols - 1.0;
+  const double x_left = b.cx - mu, x_right = b.cx + mu, cx = b.cx, cy = b.cy;
+  const double x_lo = g.x_lo_m, x_hi = g.x_hi_m;
+  const int cols = g.cols, stride = cols + 1;
+  const int* const cells = g.cell_start.data();
+  const double* const edge = g.row_edge.data();
+  const double* const xs = g.x.data();
+  const double* const ys = g.y.data();
+  double t_near = k * (edge[kUp ? first : first + 1] - cy);
+  int sum = 0;
+  for (int r = first; kUp ? r < g.rows : r >= 0; r += kUp ? 1 : -1) {
+    const double t_far = k * (edge[kUp ? r + 1 : r] - cy);
+    const double xa = x_left + std::min(t_near, t_far), xb = x_right + std::max(t_near, t_far);
+    t_near = t_far;
+    const int* const row = cells + static_cast<std::ptrdiff_t>(r) * stride;
+    if (xa > x_hi) [[unlikely]] {  // the whole row lies left of the line
+      if (ux > 0.0) return sum + (kUp ? pucks_in_rows(g, r, g.rows - 1) : 0);  // and so do all farther rows
+      if (kUp) sum += row[cols] - row[0];
+      continue;
+    }
+    if (xb < x_lo) [[unlikely]] {  // the whole row lies right of the line
+      if (ux < 0.0) return sum + (kUp ? 0 : pucks_in_rows(g, 0, r));
+      if (!kUp) sum += row[cols] - row[0];
+      continue;
+    }
+    int q = row[static_cast<int>(std::min(std::max(xa * inv, 0.0), last_col))];
+    const int end = row[cols];
+    while (q < end && xs[q] < xa) ++q;
+    int left = 0, after = q;
+    for (; after < end && xs[after] <= xb; ++after) left += cross(ux, uy, xs[after] - cx, ys[after] - cy) >= 0.0;
+    // Up, the closed left is the side of smaller x: the pucks before q; down, those after the tested ones.
+    sum += left + (kUp ? q - row[0] : end - after);
+  }
+  return sum;
+}
+
+int walk_edge(const PuckRows& g, const Box& b, double ux, double uy, int zone_bottom, int zone_top) {
+  const bool up = uy > 0.0;
+  const int first = up ? zone_top + 1 : zone_bottom - 1;
+  if (first < 0 || first >= g.rows) return 0;
+  // Within rounding the line is horizontal across the whole box: on the up side (p_y >= kApexGap) the sign
+  // of cross(u, p) = u_x p_y - u_y p_x is that of u_x, on the down side its opposite.
+  if (std::abs(uy) * b.max_px <= 1e-3 * kApexGap) {
+    const bool all = up ? ux > 0.0 : ux < 0.0;
+    return all ? (up ? pucks_in_rows(g, first, g.rows - 1) : pucks_in_rows(g, 0, first)) : 0;
+  }
+  return up ? walk_rows<true>(g, b, ux, uy, first) : walk_rows<false>(g, b, ux, uy, first);
+}
+
+// An x interval, absolute; empty when lo > hi.
+struct Span {
+  double lo = -kInf, hi = kInf;
+};
+
+// Where in row slab [dy0, dy1] (relative to the apex) a * p_y + b * p_x >= m holds for every p_y ("sure"),
+// and where > -m holds for some p_y ("possible"); each an x interval, intersected into `sure` and `possible`.
+void constrain(double a, double bx, double dy0, double dy1, const Box& box, Span& sure, Span& possible) {
+  const double amin = std::min(a * dy0, a * dy1), amax = std::max(a * dy0, a * dy1);
+  const double slack = std::abs(bx) * box.max_px;
+  if (slack <= kMargin) {  // independent of x within the box, up to slack
+    if (!(amin - slack >= kMargin)) sure = {kInf, -kInf};
+    if (!(amax + slack > -kMargin)) possible = {kInf, -kInf};
+    return;
+  }
+  const double s = box.cx + (kMargin - amin) / bx, p = box.cx + (-kMargin - amax) / bx;
+  if (bx > 0.0) {
+    sure.lo = std::max(sure.lo, s);
+    possible.lo = std::max(possible.lo, p);
+  } else {
+    sure.hi = std::min(sure.hi, s);
+    possible.hi = std::min(possible.hi, p);
+  }
+}
+
+// The floor pucks of row r inside sector (lo, hi): the cells wholly inside counted at once, the rest tested.
+int sector_in_row(const PuckRows& g, const Box& b, int r, double lo_x, double lo_y, double hi_x, double hi_y) {
+  const double dy0 = row_bottom(g, r) - b.cy, dy1 = row_top(g, r) - b.cy;
+  Span sure, possible;
+  constrain(lo_x, -lo_y, dy0, dy1, b, sure, possible);  // cross(lo, p) = lo_x p_y - lo_y p_x >= 0
+  constrain(-hi_x, hi_y, dy0, dy1, b, sure, possible);  // cross(p, hi) = hi_y p_x - hi_x p_y > 0
+  if (possible.lo > possible.hi || possible.hi < g.x_lo_m || possible.lo > g.x_hi_m) return 0;
+  const int pa = g.column(possible.lo), pb = g.column(possible.hi);
+  int ia = sure.lo <= g.x_lo_m ? 0 : g.column(sure.lo) + 1;
+  int ib = sure.hi >= g.x_hi_m ? g.cols - 1 : g.column(sure.hi) - 1;
+  if (sure.lo > sure.hi) ia = g.cols, ib = -1;
+  ia = std::max(ia, pa);
+  ib = std::min(ib, pb);
+  auto test = [&](int c0, int c1) {
+    return c0 > c1 ? 0 : count_in_sector(g, g.start(r, c0), g.start(r, c1 + 1), lo_x, lo_y, hi_x, hi_y, b.cx, b.cy);
+  };
+  if (ia > ib) return test(pa, pb);
+  return g.start(r, ib + 1) - g.start(r, ia) + test(pa, ia - 1) + test(ib + 1, pb);
+}
+
+}  // namespace
+
+SectorCounts concentration_counts_brute_force(const World& w, int robot) {
   const Robot& r = w.robots[robot];
   const SectorEdges e = sector_edges(w.derived, r);
-  const int n = s.pucks.count;
+  const int n = static_cast<int>(w.puck_x.size());
   const double* const xs = w.puck_x.data();
   const double* const ys = w.puck_y.data();
   const int* const holder = w.puck_holder.data();
-  std::array<double, kSectors> D{};
+  SectorCounts N{};
   // A sector at a time over all pucks: the inner loop is branch-free over structure-of-arrays data, which
   // the compiler vectorises (issue 2: speed); the counts are those of a puck-at-a-time loop.
   for (int k = 0; k < kSectors; ++k) {
@@ -22,8 +190,56 @@ std::array<double, kSectors> concentration_detectors(const Scenario& s, const Wo
       // Half-open sectors [lo, hi): a puck on a shared edge counts once. Carried pucks do not count (SPEC 2).
       count += (holder[p] == kFloor) & (cross(lo_x, lo_y, px, py) >= 0.0) & (cross(px, py, hi_x, hi_y) > 0.0);
     }
-    D[k] = static_cast<double>(count) / n;
+    N[k] = count;
   }
+  return N;
+}
+
+SectorCounts concentration_counts_indexed(const World& w, int robot) {
+  const Robot& r = w.robots[robot];
+  const Derived& d = w.derived;
+  const PuckRows& g = w.puck_rows;
+  const SectorEdges e = sector_edges(d, r);
+  const Box b{r.x_m, r.y_m, std::max(std::abs(g.x_lo_m - r.x_m), std::abs(g.x_hi_m - r.x_m))};
+
+  // The apex zone: the apex's row, and a neighbour whose pucks may lie within kApexGap of the apex's height.
+  const int apex_row = g.row(r.y_m);
+  int zone_bottom = apex_row, zone_top = apex_row;
+  if (apex_row + 1 < g.rows && row_bottom(g, apex_row + 1) - r.y_m < kApexGap) zone_top = apex_row + 1;
+  if (apex_row > 0 && r.y_m - row_top(g, apex_row - 1) < kApexGap) zone_bottom = apex_row - 1;
+  if (d.min_sin_span < kMinSinSpan) zone_bottom = 0, zone_top = g.rows - 1;
+
+  // Each distinct edge walked once (neighbouring sectors share theirs bit for bit: derive() finds them).
+  std::array<double, 2 * kSectors> ex{}, ey{};
+  std::array<int, 2 * kSectors> walked{};
+  for (int j = 0; j < d.edge_count; ++j) {
+    ex[j] = r.cos_theta * d.edge_x[j] - r.sin_theta * d.edge_y[j];
+    ey[j] = r.sin_theta * d.edge_x[j] + r.cos_theta * d.edge_y[j];
+    walked[j] = ey[j] == 0.0 ? 0 : walk_edge(g, b, ex[j], ey[j], zone_bottom, zone_top);
+  }
+  const int above = pucks_in_rows(g, zone_top + 1, g.rows - 1), below = pucks_in_rows(g, 0, zone_bottom - 1);
+  SectorCounts N{};
+  for (int k = 0; k < kSectors; ++k) {
+    const int lo = d.sector_lo_edge[k], hi = d.sector_hi_edge[k];
+    // The rotated edges are those of sector_edges(), the reference's, bit for bit.
+    const double lo_x = e.lo_x[k], lo_y = e.lo_y[k], hi_x = e.hi_x[k], hi_y = e.hi_y[k];
+    int count = 0;
+    for (int row = zone_bottom; row <= zone_top; ++row) count += sector_in_row(g, b, row, lo_x, lo_y, hi_x, hi_y);
+    if (lo_y > 0.0 && hi_y > 0.0) count += walked[lo] - walked[hi];
+    else if (lo_y > 0.0) count += walked[lo];
+    else if (hi_y > 0.0) count += above - walked[hi];
+    if (lo_y < 0.0 && hi_y < 0.0) count += walked[lo] - walked[hi];
+    else if (lo_y < 0.0) count += walked[lo];
+    else if (hi_y < 0.0) count += below - walked[hi];
+    N[k] = count;
+  }
+  return N;
+}
+
+std::array<double, kSectors> concentration_detectors(const Scenario& s, const World& w, int robot) {
+  const SectorCounts N = concentration_counts_indexed(w, robot);
+  std::array<double, kSectors> D{};
+  for (int k = 0; k < kSectors; ++k) D[k] = static_cast<double>(N[k]) / s.pucks.count;
   return D;
 }
 

@@ -1,5 +1,6 @@
 #include "stigmergy/invariants.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -18,10 +19,18 @@ std::string check_invariants(const Scenario& s, const World& w) {
     if (!std::isfinite(w.puck_x[p]) || !std::isfinite(w.puck_y[p]))
       return fmt::format("step {}: puck {} at ({}, {})", w.step, p, w.puck_x[p], w.puck_y[p]);
     const int h = w.puck_holder[p];
+    const int slot = p < static_cast<int>(w.puck_rows.slot_of.size()) ? w.puck_rows.slot_of[p] : -2;
     if (h == kFloor) {
       ++floor_count;
       if (w.puck_grid.cell_of[p] < 0) return fmt::format("step {}: floor puck {} missing from the grid", w.step, p);
-    } else if (h < 0 || h >= m || w.robots[h].held_puck != p) {
+      if (slot < 0 || w.puck_rows.puck[slot] != p || w.puck_rows.x[slot] != w.puck_x[p] ||
+          w.puck_rows.y[slot] != w.puck_y[p])
+        return fmt::format("step {}: floor puck {} at ({}, {}) is not filed there in the detectors' rows", w.step, p,
+                           w.puck_x[p], w.puck_y[p]);
+    } else if (slot != -1) {
+      return fmt::format("step {}: puck {} held by {} is filed in the detectors' rows", w.step, p, h);
+    }
+    if (h != kFloor && (h < 0 || h >= m || w.robots[h].held_puck != p)) {
       return fmt::format("step {}: puck {} says holder {}, which holds {}", w.step, p, h,
                          h >= 0 && h < m ? w.robots[h].held_puck : -2);
     }
@@ -46,12 +55,24 @@ std::string check_invariants(const Scenario& s, const World& w) {
         return fmt::format("step {}: robot {} says it holds puck {}, whose holder is {}", w.step, i, r.held_puck,
                            r.held_puck < n ? w.puck_holder[r.held_puck] : -2);
     }
-    for (int j = i + 1; j < m; ++j) {
+  }
+  // Robots apart: each pair nearer than 2 R would lie in neighbouring cells of a grid of its own (not the
+  // world's, which this checks too), so the check grows with the robots, not with their square.
+  CellGrid near;
+  near.reset(s.arena.width_m, s.arena.height_m, std::max(2.0 * R, std::sqrt(s.arena.width_m * s.arena.height_m / m)), m);
+  for (int i = 0; i < m; ++i) near.insert(i, w.robots[i].x_m, w.robots[i].y_m);
+  for (int i = 0; i < m; ++i) {
+    const Robot& r = w.robots[i];
+    std::string overlap;
+    near.for_each_near(r.x_m, r.y_m, 2.0 * R, [&](int j) {
+      if (j <= i) return true;
       const double d = std::hypot(w.robots[j].x_m - r.x_m, w.robots[j].y_m - r.y_m);
       if (d < 2 * R - kSlack)
-        return fmt::format("step {}: robots {} and {} overlap: centres {} m apart, less than 2 R = {}", w.step, i, j,
-                           d, 2 * R);
-    }
+        overlap = fmt::format("step {}: robots {} and {} overlap: centres {} m apart, less than 2 R = {}", w.step,
+                              std::min(i, j), std::max(i, j), d, 2 * R);
+      return overlap.empty();
+    });
+    if (!overlap.empty()) return overlap;
   }
   if (floor_count + held_count != n)
     return fmt::format("step {}: {} on the floor + {} held != {} pucks", w.step, floor_count, held_count, n);

@@ -1,5 +1,6 @@
 // make_world: the initial state of a run (paper section 2: pucks on a grid, robots at random poses).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -34,6 +35,21 @@ Derived derive(const Scenario& s) {
     d.sector_hi_x[i] = std::cos(c + half);
     d.sector_hi_y[i] = std::sin(c + half);
   }
+  auto edge = [&d](double x, double y) {
+    for (int j = 0; j < d.edge_count; ++j)
+      if (std::bit_cast<std::uint64_t>(d.edge_x[j]) == std::bit_cast<std::uint64_t>(x) &&
+          std::bit_cast<std::uint64_t>(d.edge_y[j]) == std::bit_cast<std::uint64_t>(y))
+        return j;
+    d.edge_x[d.edge_count] = x;
+    d.edge_y[d.edge_count] = y;
+    return d.edge_count++;
+  };
+  for (int i = 0; i < kSectors; ++i) {
+    d.sector_lo_edge[i] = edge(d.sector_lo_x[i], d.sector_lo_y[i]);
+    d.sector_hi_edge[i] = edge(d.sector_hi_x[i], d.sector_hi_y[i]);
+    d.min_sin_span = std::min(d.min_sin_span, std::abs(d.sector_lo_x[i] * d.sector_hi_y[i] -
+                                                       d.sector_lo_y[i] * d.sector_hi_x[i]));
+  }
   d.scoop_reach_m = s.robots.radius_m + s.pucks.radius_m;
   d.scoop_tolerance2 = s.gripper.scoop_tolerance_m * s.gripper.scoop_tolerance_m;
   const double touch = 2.0 * s.pucks.radius_m + s.gripper.microswitch_tolerance_m;
@@ -43,6 +59,38 @@ Derived derive(const Scenario& s) {
   d.cluster_distance2 = s.measure.cluster_distance_m * s.measure.cluster_distance_m;
   d.puck_cell_m = std::max({s.measure.cluster_distance_m, touch, s.gripper.scoop_tolerance_m});
   return d;
+}
+
+void file_floor_pucks(const Scenario& s, World& w) {
+  const int n = static_cast<int>(w.puck_x.size());
+  // Cells about the widest puck query (the cluster distance): a scoop or microswitch query then reads one
+  // cell in most steps and at most four.
+  w.puck_grid.reset(s.arena.width_m, s.arena.height_m, w.derived.puck_cell_m, n);
+  for (int p = 0; p < n; ++p)
+    if (w.puck_holder[p] == kFloor) w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
+  w.puck_rows.reset(s.arena.width_m, s.arena.height_m, w.puck_x, w.puck_y, w.puck_holder);
+}
+
+void take_puck(World& w, int puck, int robot) {
+  w.puck_grid.remove(puck);
+  w.puck_rows.remove(puck);
+  w.puck_holder[puck] = robot;
+}
+
+void lay_puck(World& w, int puck, double x_m, double y_m) {
+  w.puck_x[puck] = x_m;
+  w.puck_y[puck] = y_m;
+  w.puck_holder[puck] = kFloor;
+  w.puck_grid.insert(puck, x_m, y_m);
+  if (!w.puck_rows.insert(puck, x_m, y_m)) w.puck_rows.refile(w.puck_x, w.puck_y, w.puck_holder);
+}
+
+void move_floor_puck(World& w, int puck, double x_m, double y_m) {
+  w.puck_x[puck] = x_m;
+  w.puck_y[puck] = y_m;
+  w.puck_grid.update(puck, x_m, y_m);
+  w.puck_rows.remove(puck);
+  if (!w.puck_rows.insert(puck, x_m, y_m)) w.puck_rows.refile(w.puck_x, w.puck_y, w.puck_holder);
 }
 
 World make_world(const Scenario& s, std::uint64_t run) {
@@ -55,10 +103,7 @@ World make_world(const Scenario& s, std::uint64_t run) {
   w.puck_holder.assign(n, kFloor);
   Rng puck_rng(mix_seed(s.seed, run, kPuckStream));
   lay_out_pucks(s, puck_rng, w.puck_x, w.puck_y);
-  // Cells about the widest puck query (the cluster distance): a scoop or microswitch query then reads one
-  // cell in most steps and at most four.
-  w.puck_grid.reset(s.arena.width_m, s.arena.height_m, w.derived.puck_cell_m, n);
-  for (int p = 0; p < n; ++p) w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
+  file_floor_pucks(s, w);
 
   const int m = s.robots.count;
   std::vector<Pose> poses = s.robots.initial_poses;
@@ -83,6 +128,16 @@ World make_world(const Scenario& s, std::uint64_t run) {
   const double robot_cell = std::max(2.0 * s.robots.radius_m, w.derived.ir_reach_m + s.robots.radius_m);
   w.robot_grid.reset(s.arena.width_m, s.arena.height_m, robot_cell, m);
   for (int i = 0; i < m; ++i) w.robot_grid.insert(i, w.robots[i].x_m, w.robots[i].y_m);
+  StepScratch& t = w.scratch;
+  t.robot_cell.assign(m, -1);
+  t.overlaps.assign(m, 0);
+  t.scoop.assign(m, -1);
+  t.closes.assign(m, 0);
+  t.recheck_step.assign(m, -1);
+  t.moved.clear();
+  t.moved.reserve(m);
+  t.is_moved.assign(m, 0);
+  t.chunks.assign(kMaxThreads, {});
   return w;
 }
 

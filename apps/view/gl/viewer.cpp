@@ -140,8 +140,10 @@ void Viewer::publish(Shown& into) const {
     c.backup_steps_left = r.backup_steps_left;
     c.backup_ended = r.backup_ended;
     c.command = r.command;
-    c.readings = r.readings;
   }
+  // Controllers stay with the run: the window shows what each robot read at its last decision.
+  d.controls.resize(w.controls.size());
+  for (std::size_t i = 0; i < w.controls.size(); ++i) d.controls[i].readings = w.controls[i].readings;
   into.minutes = live_->minutes();
   into.trails = live_->trails();
   into.finished = live_->finished();
@@ -151,7 +153,7 @@ void Viewer::publish(Shown& into) const {
   const int sel = live_->network_history().robot >= 0 ? live_->network_history().robot : followed_.load();
   into.selected = sel >= 0 && sel < static_cast<int>(w.robots.size()) ? sel : -1;
   if (into.selected >= 0) {
-    const ControllerState st = w.robots[into.selected].controller->state();
+    const ControllerState st = w.controls[into.selected].controller->state();
     into.behaviour = std::string(st.behaviour);
     into.goal_sector = st.goal_sector;
     into.winner = st.winner;
@@ -459,8 +461,8 @@ void Viewer::frame() {
     draw.sectors.robot = selected_;
     if (live_) {
       // What the controller read at its last decision: the sectors that chose the action on screen.
-      draw.sectors.obstacle = w.robots[selected_].readings.obstacle;
-      draw.sectors.concentration = w.robots[selected_].readings.concentration;
+      draw.sectors.obstacle = w.controls[selected_].readings.obstacle;
+      draw.sectors.concentration = w.controls[selected_].readings.concentration;
       draw.sectors.goal_sector = shown_.selected == selected_ ? shown_.goal_sector : 0;
     } else {
       draw.sectors.obstacle = obstacle_detectors(s, w, selected_);
@@ -545,7 +547,7 @@ void Viewer::write_state_json(const std::string& path) {
       sel["obstacle_epitope"] = bits(shown_.obstacle_epitope);
       sel["goal_epitope"] = bits(shown_.goal_epitope);
       sel["antibody_concentration"] = shown_.antibody_concentration;
-      sel["readings_time_s"] = r.readings.time_s;
+      sel["readings_time_s"] = w.controls[selected_].readings.time_s;
       sel["trace_row"] = shown_.history.last_row;
     }
     j["selected"] = std::move(sel);
@@ -881,7 +883,7 @@ void Viewer::panel_robot() {
     ImGui::Text("D_i (now)      %.3f %.3f %.3f %.3f %.3f", D[0], D[1], D[2], D[3], D[4]);
     return;
   }
-  const Readings& in = r.readings;
+  const Readings& in = w.controls[selected_].readings;
   if (shown_.selected != selected_) return;  // the simulation thread has not copied this robot's state yet
   ImGui::Text("last decision at t = %.2f s:", in.time_s);
   ImGui::Text("IR bits O1..O5");
@@ -1023,7 +1025,7 @@ void Viewer::labels() {
   if (sensors_ && selected_ >= 0) {
     const Robot& r = w.robots[selected_];
     const std::array<double, kSectors> D =
-        live_ ? r.readings.concentration : concentration_detectors(s, w, selected_);
+        live_ ? w.controls[selected_].readings.concentration : concentration_detectors(s, w, selected_);
     const double label_r = w.derived.ir_reach_m + 0.03;
     for (int k = 0; k < kSectors; ++k) {
       const double c = r.theta_rad + s.sensors.sector_centres_deg[k] * std::numbers::pi / 180.0;

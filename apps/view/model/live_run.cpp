@@ -180,9 +180,7 @@ void LiveRun::move_robot(int robot, double x_m, double y_m) {
 void LiveRun::move_puck(int puck, double x_m, double y_m) {
   if (const std::string why = puck_place_problem(puck, x_m, y_m); !why.empty())
     throw InputError(Problem{"drag puck", "", "", why});
-  w_.puck_x[puck] = x_m;
-  w_.puck_y[puck] = y_m;
-  w_.puck_grid.update(puck, x_m, y_m);  // counts as an insertion: every gripper's cached clearance is void
+  move_floor_puck(w_, puck, x_m, y_m);  // counts as an insertion: every gripper's cached clearance is void
   after_edit(false, puck, x_m, y_m);
 }
 
@@ -202,12 +200,12 @@ void LiveRun::after_edit(bool robot, int index, double x_m, double y_m) {
 
 void LiveRun::follow_network(int index) {
   if (history_.robot >= 0 && history_.robot < static_cast<int>(w_.robots.size()))
-    observe_network(*w_.robots[history_.robot].controller, {});
+    observe_network(*w_.controls[history_.robot].controller, {});
   history_.clear(-1, static_cast<int>(s_.network.antibodies.size()));
   if (index < 0 || index >= static_cast<int>(w_.robots.size())) return;
   history_.clear(index, static_cast<int>(s_.network.antibodies.size()));
   const double keep_s = 60.0;  // the scrolling plot shows the last minute
-  observe_network(*w_.robots[index].controller, [this, keep_s](const NetworkUpdate& u) { history_.add(u, keep_s); });
+  observe_network(*w_.controls[index].controller, [this, keep_s](const NetworkUpdate& u) { history_.add(u, keep_s); });
 }
 
 Scenario with_changes(const Scenario& base, const std::string& controller, int robots, std::uint64_t seed) {

@@ -163,6 +163,7 @@ void Recording::world_at(int frame, World& w) const {
     w.puck_y.assign(n, 0.0);
     w.puck_holder.assign(n, kFloor);
     w.puck_grid.reset(s_.arena.width_m, s_.arena.height_m, w.derived.puck_cell_m, n);
+    w.puck_rows.reset(s_.arena.width_m, s_.arena.height_m, w.puck_x, w.puck_y, w.puck_holder);
     w.robot_grid.reset(s_.arena.width_m, s_.arena.height_m,
                        std::max(2.0 * s_.robots.radius_m, w.derived.ir_reach_m + s_.robots.radius_m), robots_);
   }
@@ -208,6 +209,7 @@ void Recording::world_at(int frame, World& w) const {
   w.puck_grid.clear();
   for (int p = 0; p < n; ++p)
     if (w.puck_holder[p] == kFloor) w.puck_grid.insert(p, w.puck_x[p], w.puck_y[p]);
+  w.puck_rows.refile(w.puck_x, w.puck_y, w.puck_holder);  // the replay's sectors count through them
   w.robot_grid.clear();
   for (int i = 0; i < robots_; ++i) w.robot_grid.insert(i, w.robots[i].x_m, w.robots[i].y_m);
 }
