@@ -322,7 +322,7 @@ const std::vector<BadInput>& cases() {
       {"RunNegativePucksEvery", nullptr, {"run", "--pucks-every", "-1"},
        {"--pucks-every = -1: must be a whole number of records >= 0 (0: only the first and the last)"}},
       {"RunSnapshotWidthTooSmall", nullptr, {"run", "--out", "{dir}/res", "--snapshots", "0", "--snapshot-width", "50"},
-       {"--snapshot-width = 50: 0 (automatic) or 200 to 8000 pixels"}},
+       {"run: --snapshot-width = 50: 0 (automatic) or 200 to 8000 pixels"}},
       {"ReproduceZeroMaxMinutes",
        nullptr,
        {"reproduce", "--runs", "1", "--max-minutes", "0", "--no-figures", "--out", "{dir}/res"},

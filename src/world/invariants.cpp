@@ -27,12 +27,11 @@ std::string check_invariants(const Scenario& s, const World& w) {
           w.puck_rows.y[slot] != w.puck_y[p])
         return fmt::format("step {}: floor puck {} at ({}, {}) is not filed there in the detectors' rows", w.step, p,
                            w.puck_x[p], w.puck_y[p]);
-    } else if (slot != -1) {
-      return fmt::format("step {}: puck {} held by {} is filed in the detectors' rows", w.step, p, h);
-    }
-    if (h != kFloor && (h < 0 || h >= m || w.robots[h].held_puck != p)) {
+    } else if (h < 0 || h >= m || w.robots[h].held_puck != p) {
       return fmt::format("step {}: puck {} says holder {}, which holds {}", w.step, p, h,
                          h >= 0 && h < m ? w.robots[h].held_puck : -2);
+    } else if (slot != -1) {
+      return fmt::format("step {}: puck {} held by {} is filed in the detectors' rows", w.step, p, h);
     }
   }
   int held_count = 0;
