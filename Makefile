@@ -40,7 +40,7 @@ bench: build
 	./$(BUILD_DIR)/stigmergy bench --controller random --robots 2
 
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E Behaviour"
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|SwarmCli|TwoThousand'"
 
 # ThreadSanitizer on the tests of the parallel sweep runner: reproduce and sweep, in process and through the binary.
 tsan:

@@ -41,13 +41,14 @@ class SwarmCli : public testing::CliTest {
 const char* const kRunFiles[] = {"minutes.csv", "pucks.csv", "robots.csv", "trajectory.csv", "puck_events.csv"};
 
 TEST_F(SwarmCli, RunOf200RobotsWritesTheSameFilesOnOneTwoFourAndEightThreads) {
-  for (const std::string controller : {"rules", "immune"}) {
-    const fs::path one = run("swarm-200.toml", controller, 1);
-    for (int threads : {2, 4, 8}) {
-      const fs::path many = run("swarm-200.toml", controller, threads);
-      for (const char* name : kRunFiles)
-        EXPECT_EQ(read_file(many / name), read_file(one / name)) << controller << ", " << threads << " threads: " << name;
-    }
+  // The immune navigator (every stage in use); Rules 1-5 and the random walk are compared field by field in
+  // process (StepThreads.*), which is cheaper.
+  const std::string controller = "immune";
+  const fs::path one = run("swarm-200.toml", controller, 1);
+  for (int threads : {2, 4, 8}) {
+    const fs::path many = run("swarm-200.toml", controller, threads);
+    for (const char* name : kRunFiles)
+      EXPECT_EQ(read_file(many / name), read_file(one / name)) << threads << " threads: " << name;
   }
 }
 
