@@ -16,6 +16,9 @@
 
 namespace stigmergy {
 
+class ArchiveReader;
+class ArchiveWriter;
+
 // What the robot's own sensors report at a decision (paper section 2).
 struct Readings {
   double time_s = 0.0;
@@ -78,6 +81,33 @@ class Controller {
   virtual void decide(const Readings& readings, Rng& rng, Command& command) = 0;
   // What it is doing now (introspection only).
   virtual ControllerState state() const { return {}; }
+
+  // A copy that continues exactly as this one would (World copies, Python's Simulation.copy()). The
+  // default throws std::logic_error: a controller that cannot be copied.
+  virtual std::unique_ptr<Controller> clone() const;
+  // Its mutable state, what decisions change, for a saved world (stigmergy/archive.hpp, Python's pickle);
+  // restore() reads it back into a controller made from the same scenario. The defaults throw InputError: a
+  // controller whose state cannot be saved.
+  virtual void save(ArchiveWriter& out) const;
+  virtual void restore(ArchiveReader& in);
+};
+
+// A robot's controller, owned like a unique_ptr, that copies by clone(): a World is then a value that
+// copies whole (Python's Simulation.copy()).
+class ControllerPtr : public std::unique_ptr<Controller> {
+ public:
+  using std::unique_ptr<Controller>::unique_ptr;
+  using std::unique_ptr<Controller>::operator=;
+  ControllerPtr() = default;
+  ControllerPtr(std::unique_ptr<Controller> p) : std::unique_ptr<Controller>(std::move(p)) {}
+  ControllerPtr(const ControllerPtr& other) : std::unique_ptr<Controller>(other ? other->clone() : nullptr) {}
+  ControllerPtr& operator=(const ControllerPtr& other) {
+    if (this != &other) reset(other ? other->clone().release() : nullptr);
+    return *this;
+  }
+  ControllerPtr(ControllerPtr&&) noexcept = default;
+  ControllerPtr& operator=(ControllerPtr&&) noexcept = default;
+  ~ControllerPtr() = default;
 };
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const Scenario&)>;

@@ -32,6 +32,8 @@ struct RunOptions {
   // (the replay's robot poses every second). 0 or no function: never.
   int observe_every_steps = 0;
   std::function<void(const World&)> on_observe;
+  // The cap in simulated minutes instead of scenario.measure.max_minutes (Python's Simulation.run).
+  std::optional<int> max_minutes;
 };
 
 struct RunResult {
@@ -43,6 +45,30 @@ struct RunResult {
 };
 
 RunResult run_experiment(const Scenario& s, const RunOptions& options = {});
+
+// Many runs on worker threads (Python's run_many): each scenario run as `stigmergy run` runs it (run number
+// 0), the results in the order of the scenarios whatever the number of threads.
+struct ManyOptions {
+  int threads = 1;
+  bool check_invariants = kInvariantsByDefault;
+  // Called on the calling thread about every poll_period_s while the runs go on (Python checks for Ctrl-C
+  // there); false stops them: no new run starts, and the runs under way stop at their next minute record.
+  std::function<bool()> poll;
+  double poll_period_s = 0.1;
+};
+struct ManyResult {
+  std::vector<RunResult> runs;  // one per scenario; empty when stopped
+  bool stopped = false;
+};
+// An exception in a run (an InvariantViolation) stops the others and is thrown here.
+ManyResult run_many(const std::vector<Scenario>& scenarios, const ManyOptions& options = {});
+
+// The same loop on a world that may already have been stepped (Python's Simulation.run): it steps `w` on
+// until one cluster of all pucks or the cap, recording at every whole minute of simulated time from where
+// the world stands (minute 0 only when it stands at time 0). The result's minutes are those recorded in
+// this call; its counters, steps and time are the world's since time 0. run_experiment is make_world, then
+// this: a fresh world gives exactly its records.
+RunResult run_world(const Scenario& s, World& w, const RunOptions& options = {});
 
 }  // namespace stigmergy
 

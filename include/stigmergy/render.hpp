@@ -34,6 +34,14 @@ struct SnapshotStyle {
 std::string render_snapshot(const Scenario& s, const World& w, int minute, ImageFormat format,
                             const SnapshotStyle& style = {});
 
+// The same picture as pixels, as the PNG holds them: rgba has height rows of width x 4 bytes (red, green,
+// blue, alpha = 255), top row first (Python's Simulation.snapshot_array()).
+struct SnapshotPixels {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+SnapshotPixels render_snapshot_pixels(const Scenario& s, const World& w, int minute, const SnapshotStyle& style = {});
+
 // Where the arena lies in a snapshot, in device units (the PNG's pixels), for tests and overlays.
 struct SnapshotFrame {
   double width = 0.0, height = 0.0;  // of the whole picture

@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
+#include <string_view>
 
 namespace stigmergy {
 
@@ -20,6 +22,13 @@ class Rng {
   bool coin() { return (engine_() >> 63) != 0; }
   // Uniform integer in [0, n), by rejection (no modulo bias).
   std::uint64_t below(std::uint64_t n);
+
+  // The engine's whole state in the standard's text form (the 312 words and the position), so that a saved
+  // world (Python's pickle) continues with the same draws; set_state() is false, leaving the generator as it
+  // was, when the text is not such a state.
+  std::string state() const;
+  bool set_state(std::string_view text);
+  bool operator==(const Rng&) const = default;
 
  private:
   std::mt19937_64 engine_;

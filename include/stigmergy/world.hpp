@@ -117,7 +117,7 @@ struct Robot {
   ContactClearance contact_clearance;
   Command command;
   Readings readings;
-  std::unique_ptr<Controller> controller;
+  ControllerPtr controller;  // copies by clone(): a World copies whole
   Rng rng;
 };
 

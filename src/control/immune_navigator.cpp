@@ -8,6 +8,7 @@
 #include "control/goal_sector.hpp"
 #include "control/immune_network.hpp"
 #include "control/obstacle_avoidance.hpp"
+#include "stigmergy/archive.hpp"
 #include "stigmergy/network_trace.hpp"
 
 namespace stigmergy {
@@ -87,6 +88,40 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
     st.obstacle_epitope = obstacle_;
     st.goal_epitope = goal_epitope(goal_);
     return st;
+  }
+
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<ImmuneNavigator>(*this); }
+
+  void save(ArchiveWriter& out) const override {
+    out.put(turning_);
+    out.put(static_cast<std::int32_t>(network_.size()));
+    for (int i = 0; i < network_.size(); ++i) {
+      out.put(state_.level[i]);
+      out.put(state_.concentration[i]);
+    }
+    out.put(static_cast<std::int32_t>(goal_));
+    out.put(static_cast<std::int32_t>(winner_));
+    out.put(obstacle_);
+    out.put(updated_);
+    out.put(target_rad_);
+    out.put(turn_back_sign_);
+  }
+
+  void restore(ArchiveReader& in) override {
+    in.get(turning_);
+    in.require(in.get<std::int32_t>() == network_.size(), "immune.antibodies (the scenario's network differs)");
+    for (int i = 0; i < network_.size(); ++i) {
+      in.get(state_.level[i]);
+      in.get(state_.concentration[i]);
+    }
+    goal_ = in.get_int(kNoGoal, kSectors - 1, "immune.goal");
+    winner_ = in.get_int(-1, network_.size() - 1, "immune.winner");
+    in.get(obstacle_);
+    in.require(obstacle_ < 32u, "immune.obstacle_epitope");
+    in.get(updated_);
+    in.get(target_rad_);
+    in.get(turn_back_sign_);
+    in.require(turn_back_sign_ == 1.0 || turn_back_sign_ == -1.0, "immune.turn_back_sign");
   }
 
  private:

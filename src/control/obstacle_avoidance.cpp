@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "stigmergy/archive.hpp"
+
 namespace stigmergy {
 
 ObstacleAvoidance::ObstacleAvoidance(const BehaviourParams& p)
@@ -61,6 +63,23 @@ std::string_view ObstacleAvoidance::phase_name() const {
     case Phase::kExtraTurn: return "rule5-extra-turn";
   }
   return "";
+}
+
+void ObstacleAvoidance::save(ArchiveWriter& out) const {
+  out.put(static_cast<std::int32_t>(phase_));
+  out.put(direction_);
+  out.put(turned_rad_);
+  out.put(last_heading_rad_);
+  out.put(escaping_);
+}
+
+void ObstacleAvoidance::restore(ArchiveReader& in) {
+  in.get_enum(phase_, 3, "rule5.phase");
+  in.get(direction_);
+  in.require(direction_ == 1.0 || direction_ == -1.0, "rule5.direction");
+  in.get(turned_rad_);
+  in.get(last_heading_rad_);
+  in.get(escaping_);
 }
 
 Command random_turn(const BehaviourParams& p, Rng& rng) {

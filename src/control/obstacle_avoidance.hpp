@@ -23,6 +23,9 @@ class ObstacleAvoidance {
   bool active() const { return phase_ != Phase::kIdle; }
   // The phase in ControllerState's words ("rule5-until-clear", "rule5-extra-turn"), or "" when idle.
   std::string_view phase_name() const;
+  // The episode's state, for a saved world (stigmergy/archive.hpp).
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in);
 
  private:
   enum class Phase { kIdle, kUntilClear, kExtraTurn };

@@ -2,6 +2,7 @@
 // and "go forward"; no concentration sensing.
 #include "control/controllers.hpp"
 #include "control/obstacle_avoidance.hpp"
+#include "stigmergy/archive.hpp"
 
 namespace stigmergy {
 
@@ -39,6 +40,20 @@ class RandomWalk final : public Controller {
     else if (turning_) st.behaviour = "turn-after-backup";
     else if (forward_) st.behaviour = "forward";
     return st;
+  }
+
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<RandomWalk>(*this); }
+
+  void save(ArchiveWriter& out) const override {
+    avoidance_.save(out);
+    out.put(forward_);
+    out.put(turning_);
+  }
+
+  void restore(ArchiveReader& in) override {
+    avoidance_.restore(in);
+    in.get(forward_);
+    in.get(turning_);
   }
 
  private:

@@ -7,6 +7,7 @@
 #include "control/controllers.hpp"
 #include "control/goal_sector.hpp"
 #include "control/obstacle_avoidance.hpp"
+#include "stigmergy/archive.hpp"
 
 namespace stigmergy {
 
@@ -76,6 +77,22 @@ class Rules final : public Controller {
       case Mode::kTurning: st.behaviour = "turn-after-backup"; break;
     }
     return st;
+  }
+
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<Rules>(*this); }
+
+  void save(ArchiveWriter& out) const override {
+    avoidance_.save(out);
+    out.put(static_cast<std::int32_t>(mode_));
+    out.put(static_cast<std::int32_t>(goal_));
+    out.put(target_rad_);
+  }
+
+  void restore(ArchiveReader& in) override {
+    avoidance_.restore(in);
+    in.get_enum(mode_, 4, "rules.mode");
+    goal_ = in.get_int(kNoGoal, kSectors - 1, "rules.goal");
+    in.get(target_rad_);
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "stigmergy/rng.hpp"
 
+#include <sstream>
+
 namespace stigmergy {
 
 namespace {
@@ -21,6 +23,23 @@ std::uint64_t Rng::below(std::uint64_t n) {
   std::uint64_t x = engine_();
   while (x >= limit) x = engine_();
   return x % n;
+}
+
+std::string Rng::state() const {
+  std::ostringstream out;
+  out << engine_;
+  return out.str();
+}
+
+bool Rng::set_state(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  std::mt19937_64 engine;
+  in >> engine;
+  if (in.fail()) return false;
+  in >> std::ws;
+  if (!in.eof()) return false;  // trailing text: not one engine's state
+  engine_ = engine;
+  return true;
 }
 
 }  // namespace stigmergy

@@ -8,24 +8,33 @@ namespace stigmergy {
 
 RunResult run_experiment(const Scenario& s, const RunOptions& options) {
   World w = make_world(s, options.run);
-  if (options.check_invariants) {
-    if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
-  }
+  return run_world(s, w, options);
+}
+
+RunResult run_world(const Scenario& s, World& w, const RunOptions& options) {
+  auto check = [&] {
+    if (options.check_invariants) {
+      if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
+    }
+  };
+  check();
   if (options.on_start) options.on_start(w);
   RunResult result;
   const int n = s.pucks.count;
+  const int cap = options.max_minutes.value_or(s.measure.max_minutes);
   const int observe_every = options.on_observe ? options.observe_every_steps : 0;
-  if (observe_every > 0) options.on_observe(w);
-  for (int minute = 0;; ++minute) {
-    if (minute > 0) {
-      for (int k = 0; k < w.derived.steps_per_record; ++k) {
-        step(s, w);
-        if (observe_every > 0 && w.step % observe_every == 0) options.on_observe(w);
-        if (options.check_invariants) {
-          if (const std::string broken = check_invariants(s, w); !broken.empty()) throw InvariantViolation(broken);
-        }
-      }
+  const std::int64_t per_record = w.derived.steps_per_record;
+  auto advance = [&](std::int64_t steps) {
+    for (std::int64_t k = 0; k < steps; ++k) {
+      step(s, w);
+      if (observe_every > 0 && w.step % observe_every == 0) options.on_observe(w);
+      check();
     }
+  };
+  if (observe_every > 0 && w.step % observe_every == 0) options.on_observe(w);
+  // A world stopped between records first steps on to the next whole minute.
+  if (w.step % per_record != 0) advance(per_record - w.step % per_record);
+  for (auto minute = static_cast<int>(w.step / per_record);; ++minute) {
     const ClusterCount c = count_clusters(s, w);
     const MinuteRecord record{minute, c.clusters, c.largest};
     result.minutes.push_back(record);
@@ -34,7 +43,8 @@ RunResult run_experiment(const Scenario& s, const RunOptions& options) {
       result.minutes_to_single_cluster = minute;
       break;
     }
-    if (minute >= s.measure.max_minutes) break;
+    if (minute >= cap) break;
+    advance(per_record);
   }
   result.counters = w.counters;
   result.steps = w.step;

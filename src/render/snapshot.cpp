@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <numbers>
 #include <numeric>
@@ -464,6 +465,38 @@ std::string render_snapshot(const Scenario& s, const World& w, int minute, Image
   cairo_surface_finish(surface.get());
   check_cairo(cairo_surface_status(surface.get()), "writing a snapshot");
   return bytes;
+}
+
+SnapshotPixels render_snapshot_pixels(const Scenario& s, const World& w, int minute, const SnapshotStyle& style) {
+  const Page page = Page::of(s, std::clamp(style.width_px, kMinWidthPx, kMaxWidthPx));
+  SnapshotPixels out;
+  out.width = static_cast<int>(page.width);
+  out.height = static_cast<int>(page.height);
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, out.width, out.height));
+  {
+    ContextPtr cr(cairo_create(surface.get()));
+    draw(cr.get(), s, w, minute, style, page);
+    check_cairo(cairo_status(cr.get()), "drawing a snapshot");
+  }
+  cairo_surface_flush(surface.get());
+  check_cairo(cairo_surface_status(surface.get()), "drawing a snapshot");
+  // CAIRO_FORMAT_RGB24: one native-endian 32-bit word per pixel, 0x00RRGGBB, rows `stride` bytes apart.
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4);
+  std::uint8_t* p = out.rgba.data();
+  for (int y = 0; y < out.height; ++y) {
+    const unsigned char* row = data + static_cast<std::ptrdiff_t>(y) * stride;
+    for (int x = 0; x < out.width; ++x) {
+      std::uint32_t word;
+      std::memcpy(&word, row + 4 * x, 4);
+      *p++ = static_cast<std::uint8_t>(word >> 16);
+      *p++ = static_cast<std::uint8_t>(word >> 8);
+      *p++ = static_cast<std::uint8_t>(word);
+      *p++ = 255;
+    }
+  }
+  return out;
 }
 
 }  // namespace stigmergy
