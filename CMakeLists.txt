@@ -15,6 +15,7 @@ option(STIGMERGY_TSAN "Build with ThreadSanitizer (for the parallel reproduce ru
 option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
 option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STIGMERGY_PYTHON "Build the Python module (python/: pybind11-dev, python3-dev, python3-numpy)" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -72,6 +73,22 @@ target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_js
 target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
+# The Python module (python/) links the engine into a shared object: the engine is then position
+# independent. With link-time optimisation the command line's code is generated as before (the linker knows
+# it is an executable); -fno-semantic-interposition keeps non-LTO builds from paying for PIC either.
+if(STIGMERGY_PYTHON)
+  # Debian's interpreter by default: its numpy and pandas are apt's (python3-numpy, python3-pandas), while
+  # a python3 found first on PATH (pyenv, a virtualenv) may have neither. -DPython_EXECUTABLE=... chooses.
+  if(NOT DEFINED CACHE{Python_EXECUTABLE} AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  set_target_properties(stigmergy_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(stigmergy_core PRIVATE -fno-semantic-interposition)
+endif()
+
 file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
 add_executable(stigmergy ${STIGMERGY_APP_SOURCES})
 target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
@@ -107,6 +124,10 @@ if(STIGMERGY_BUILD_BENCH)
     add_executable(stigmergy_bench ${STIGMERGY_BENCH_SOURCES})
     target_link_libraries(stigmergy_bench PRIVATE stigmergy_core benchmark::benchmark)
   endif()
+endif()
+
+if(STIGMERGY_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(STIGMERGY_FUZZ)

@@ -1,0 +1,13 @@
+// The extension module stigmergy._stigmergy; the package python/stigmergy re-exports it.
+#include "bindings.hpp"
+#include "stigmergy/invariants.hpp"
+
+PYBIND11_MODULE(_stigmergy, m) {
+  using namespace stigmergy::python;
+  m.doc() = "stigmergy's engine: scenarios, simulations, controllers and runs (see the stigmergy package).";
+  pybind11::register_exception<stigmergy::InvariantViolation>(m, "InvariantViolation", PyExc_RuntimeError);
+  bind_scenario(m);
+  bind_controllers(m);
+  bind_views(m);
+  bind_simulation(m);
+}
