@@ -358,9 +358,9 @@ void bind_controllers(py::module_& m) {
   py::class_<Pose>(m, "Pose", "A pose: x_m, y_m (metres, from the arena's lower left corner) and theta_rad.")
       .def(py::init([](double x, double y, double theta) { return Pose{x, y, theta}; }), py::arg("x_m"),
            py::arg("y_m"), py::arg("theta_rad"))
-      .def_readonly("x_m", &Pose::x_m)
-      .def_readonly("y_m", &Pose::y_m)
-      .def_readonly("theta_rad", &Pose::theta_rad)
+      .def_readonly("x_m", &Pose::x_m, "metres")
+      .def_readonly("y_m", &Pose::y_m, "metres")
+      .def_readonly("theta_rad", &Pose::theta_rad, "heading, counter-clockwise from +x")
       .def("__iter__", [](const Pose& p) { return py::iter(py::make_tuple(p.x_m, p.y_m, p.theta_rad)); })
       .def("__repr__", [](const Pose& p) { return fmt::format("Pose({}, {}, {})", p.x_m, p.y_m, p.theta_rad); });
 
@@ -376,9 +376,9 @@ vocabulary. Made by track_from(), turn_on_spot() and stop(), or taken from readi
 being followed, with the turn left updated by the motion stage); with_drop_allowed() gives a copy with the
 microswitch's permission set. Immutable.
 )doc")
-      .def_readonly("motion", &Command::motion)
+      .def_readonly("motion", &Command::motion, "TRACK, TURN, REVERSE or STOP")
       .def_readonly("x0_m", &Command::x0_m, "TRACK: where the reference line starts")
-      .def_readonly("y0_m", &Command::y0_m)
+      .def_readonly("y0_m", &Command::y0_m, "TRACK: where the reference line starts")
       .def_readonly("t0_s", &Command::t0_s, "TRACK: when the reference cart left (x0, y0)")
       .def_readonly("heading_rad", &Command::heading_rad, "TRACK: the line's heading")
       .def_readonly("turn_rate_radps", &Command::turn_rate_radps, "TURN: signed, counter-clockwise positive")
@@ -469,22 +469,27 @@ obstacle: the five IR bits O_1..O_5 (S1 far left ... S5 far right); concentratio
 for a controller whose uses_concentration is False); holding: the microswitch (a puck in the gripper);
 backup_ended: the first decision after Rule 2's back-up.
 )doc")
-      .def_property_readonly("robot", [](const DecisionReadings& r) { return r.robot; })
-      .def_property_readonly("time_s", [](const DecisionReadings& r) { return r.in.time_s; })
-      .def_property_readonly("pose", [](const DecisionReadings& r) { return r.in.pose; })
+      .def_property_readonly("robot", [](const DecisionReadings& r) { return r.robot; }, "The robot's index.")
+      .def_property_readonly("time_s", [](const DecisionReadings& r) { return r.in.time_s; }, "Simulated seconds.")
+      .def_property_readonly("pose", [](const DecisionReadings& r) { return r.in.pose; }, "The robot's own odometry.")
       .def_property_readonly("obstacle",
                              [](const DecisionReadings& r) {
                                const auto& o = r.in.obstacle;
                                return py::make_tuple(o[0], o[1], o[2], o[3], o[4]);
-                             })
+                             },
+                             "The IR bits O_1..O_5 (S1 far left ... S5 far right).")
       .def_property_readonly("concentration",
                              [](const DecisionReadings& r) {
                                const auto& c = r.in.concentration;
                                return py::make_tuple(c[0], c[1], c[2], c[3], c[4]);
-                             })
-      .def_property_readonly("holding", [](const DecisionReadings& r) { return r.in.holding; })
-      .def_property_readonly("backup_ended", [](const DecisionReadings& r) { return r.in.backup_ended; })
-      .def_property_readonly("command", [](const DecisionReadings& r) { return r.command; })
+                             },
+                             "D_i = N_i / n (eq. 1); zeros unless the controller uses_concentration.")
+      .def_property_readonly("holding", [](const DecisionReadings& r) { return r.in.holding; },
+                             "The microswitch: a puck in the gripper.")
+      .def_property_readonly("backup_ended", [](const DecisionReadings& r) { return r.in.backup_ended; },
+                             "The first decision after Rule 2's back-up.")
+      .def_property_readonly("command", [](const DecisionReadings& r) { return r.command; },
+                             "The command being followed now; return it (or None) to keep it.")
       .def("__repr__", [](const DecisionReadings& r) {
         return fmt::format("Readings(robot={}, time_s={}, pose=({}, {}, {}), obstacle={}, holding={})", r.robot,
                            r.in.time_s, r.in.pose.x_m, r.in.pose.y_m, r.in.pose.theta_rad,
@@ -496,14 +501,14 @@ The readings of every robot that decides now, for decide_batch(batch, rngs): num
 deciding robot (robots backing up after a drop do not decide). robot: their indices; pose (k x 3);
 obstacle (k x 5, bool); concentration (k x 5); holding, backup_ended (k); commands: the commands they follow.
 )doc")
-      .def_readonly("time_s", &ReadingsBatch::time_s)
-      .def_readonly("robot", &ReadingsBatch::robot)
-      .def_readonly("pose", &ReadingsBatch::pose)
-      .def_readonly("obstacle", &ReadingsBatch::obstacle)
-      .def_readonly("concentration", &ReadingsBatch::concentration)
-      .def_readonly("holding", &ReadingsBatch::holding)
-      .def_readonly("backup_ended", &ReadingsBatch::backup_ended)
-      .def_readonly("commands", &ReadingsBatch::commands)
+      .def_readonly("time_s", &ReadingsBatch::time_s, "Simulated seconds.")
+      .def_readonly("robot", &ReadingsBatch::robot, "k int32: the deciding robots, ascending.")
+      .def_readonly("pose", &ReadingsBatch::pose, "k x 3: x_m, y_m, theta_rad.")
+      .def_readonly("obstacle", &ReadingsBatch::obstacle, "k x 5 bool: the IR bits.")
+      .def_readonly("concentration", &ReadingsBatch::concentration, "k x 5: D_i (eq. 1).")
+      .def_readonly("holding", &ReadingsBatch::holding, "k bool: the microswitch.")
+      .def_readonly("backup_ended", &ReadingsBatch::backup_ended, "k bool.")
+      .def_readonly("commands", &ReadingsBatch::commands, "The k commands being followed.")
       .def("__len__", [](const ReadingsBatch& b) { return b.robot.size(); });
 }
 

@@ -181,10 +181,11 @@ message, named 'override' where the command line says '--set'.
       .def(
           "to_dict", [](const Scenario& s) { return to_python(parameters(s)); },
           "Every parameter as nested dicts, as run.json's \"scenario\" holds them (and the network).")
-      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; }, "Its name (a file's stem).")
       .def_property_readonly("source", [](const Scenario& s) { return s.source; }, "The file it came from.")
-      .def_property_readonly("controller", [](const Scenario& s) { return s.controller; })
-      .def_property_readonly("seed", [](const Scenario& s) { return s.seed; })
+      .def_property_readonly("controller", [](const Scenario& s) { return s.controller; },
+                             "The controller's name.")
+      .def_property_readonly("seed", [](const Scenario& s) { return s.seed; }, "The base seed of every random draw.")
       .def_property_readonly("robots", [](const Scenario& s) { return s.robots.count; }, "The number of robots.")
       .def_property_readonly("pucks", [](const Scenario& s) { return s.pucks.count; }, "The number of pucks.")
       .def_property_readonly("max_minutes", [](const Scenario& s) { return s.measure.max_minutes; },

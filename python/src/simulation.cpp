@@ -328,19 +328,29 @@ What sim.run() returns: run.json's outcome fields (stigmergy run --out), and `mi
 records of this call as a pandas DataFrame with minutes.csv's columns (minute, clusters, largest_cluster).
 minutes_to_single_cluster is None for a run censored at the cap. Counters and steps count from time 0.
 )doc")
-      .def_property_readonly("minutes", [](const Outcome& o) { return o.minutes; })
+      .def_property_readonly("minutes", [](const Outcome& o) { return o.minutes; },
+                             "minutes.csv of this call: a DataFrame of minute, clusters, largest_cluster.")
       .def_property_readonly("minutes_to_single_cluster",
-                             [](const Outcome& o) { return o.result.minutes_to_single_cluster; })
-      .def_property_readonly("minutes_recorded", [](const Outcome& o) { return o.result.minutes.back().minute; })
-      .def_property_readonly("final_clusters", [](const Outcome& o) { return o.result.minutes.back().clusters; })
+                             [](const Outcome& o) { return o.result.minutes_to_single_cluster; },
+                             "The minute all pucks first formed one cluster; None when censored at the cap.")
+      .def_property_readonly("minutes_recorded", [](const Outcome& o) { return o.result.minutes.back().minute; },
+                             "The last minute recorded.")
+      .def_property_readonly("final_clusters", [](const Outcome& o) { return o.result.minutes.back().clusters; },
+                             "Clusters at the last record.")
       .def_property_readonly("final_largest_cluster",
-                             [](const Outcome& o) { return o.result.minutes.back().largest_cluster; })
-      .def_property_readonly("pickups", [](const Outcome& o) { return o.result.counters.pickups; })
-      .def_property_readonly("drops", [](const Outcome& o) { return o.result.counters.drops; })
-      .def_property_readonly("wall_contacts", [](const Outcome& o) { return o.result.counters.wall_contacts; })
-      .def_property_readonly("robot_contacts", [](const Outcome& o) { return o.result.counters.robot_contacts; })
-      .def_property_readonly("steps", [](const Outcome& o) { return o.result.steps; })
-      .def_property_readonly("simulated_s", [](const Outcome& o) { return o.result.simulated_s; })
+                             [](const Outcome& o) { return o.result.minutes.back().largest_cluster; },
+                             "The largest cluster at the last record.")
+      .def_property_readonly("pickups", [](const Outcome& o) { return o.result.counters.pickups; },
+                             "Pucks taken (Rule 1), since time 0.")
+      .def_property_readonly("drops", [](const Outcome& o) { return o.result.counters.drops; },
+                             "Pucks dropped (Rule 2), since time 0.")
+      .def_property_readonly("wall_contacts", [](const Outcome& o) { return o.result.counters.wall_contacts; },
+                             "Steps in which a robot touched a wall, summed over robots.")
+      .def_property_readonly("robot_contacts", [](const Outcome& o) { return o.result.counters.robot_contacts; },
+                             "Robot-robot contacts resolved.")
+      .def_property_readonly("steps", [](const Outcome& o) { return o.result.steps; }, "Physics steps since time 0.")
+      .def_property_readonly("simulated_s", [](const Outcome& o) { return o.result.simulated_s; },
+                             "Simulated seconds since time 0.")
       .def(
           "to_dict", [](const Outcome& o) { return outcome_fields(o.result); },
           "run.json's outcome fields, in its order.")
@@ -357,9 +367,9 @@ sim.clusters(): the paper's measure now, single linkage on the floor pucks (Beck
 is a cluster of its own): count, largest, and labels (M int32, each puck's cluster, numbered in order of
 first puck).
 )doc")
-      .def_readonly("count", &Clusters::count)
-      .def_readonly("largest", &Clusters::largest)
-      .def_readonly("labels", &Clusters::labels)
+      .def_readonly("count", &Clusters::count, "The number of clusters.")
+      .def_readonly("largest", &Clusters::largest, "The largest cluster's size.")
+      .def_readonly("labels", &Clusters::labels, "Each puck's cluster (M int32, a copy).")
       .def("__repr__", [](const Clusters& c) { return fmt::format("Clusters(count={}, largest={})", c.count, c.largest); });
 
   py::class_<Simulation>(m, "Simulation", R"doc(

@@ -85,29 +85,36 @@ a_i, eq. 2; empty arrays for the other controllers): each robot's network lives 
                                  throw std::logic_error("Robot's pose is no longer three consecutive doubles: "
                                                         "update python/src/views.cpp");
                                return read_only(v.owner, &r.x_m, {v.size(), 3}, {kRobotStride, 8});
-                             })
+                             },
+                             "N x 3 float64: x_m, y_m, theta_rad.")
       .def_property_readonly("held_puck",
                              [](const RobotsView& v) {
                                return read_only(v.owner, &v.robots().front().held_puck, {v.size()}, {kRobotStride});
-                             })
+                             },
+                             "N int32: the puck held, -1 for none.")
       .def_property_readonly("obstacle",
                              [](const RobotsView& v) {
                                const bool* o = v.robots().front().readings.obstacle.data();
                                return read_only(v.owner, o, {v.size(), kSectors},
                                                 {kRobotStride, static_cast<py::ssize_t>(sizeof(bool))});
-                             })
+                             },
+                             "N x 5 bool: the IR bits S1..S5 of each robot's last decision.")
       .def_property_readonly("concentration",
                              [](const RobotsView& v) {
                                const double* c = v.robots().front().readings.concentration.data();
                                return read_only(v.owner, c, {v.size(), kSectors}, {kRobotStride, 8});
-                             })
+                             },
+                             "N x 5 float64: D_i (eq. 1) of each robot's last decision.")
       .def_property_readonly("microswitch",
                              [](const RobotsView& v) {
                                return read_only(v.owner, &v.robots().front().readings.holding, {v.size()},
                                                 {kRobotStride});
-                             })
-      .def_property_readonly("antibody_level", [](const RobotsView& v) { return antibody_views(v, true); })
-      .def_property_readonly("antibody_concentration", [](const RobotsView& v) { return antibody_views(v, false); });
+                             },
+                             "N bool: the microswitch (a puck in the gripper) at each robot's last decision.")
+      .def_property_readonly("antibody_level", [](const RobotsView& v) { return antibody_views(v, true); },
+                             "One view per robot of the immune network's levels A_i (eq. 2).")
+      .def_property_readonly("antibody_concentration", [](const RobotsView& v) { return antibody_views(v, false); },
+                             "One view per robot of the concentrations a_i = sigma(A_i).");
 
   py::class_<PucksView>(m, "Pucks", R"doc(
 The pucks as read-only numpy views over the engine's memory (zero-copy; each keeps its Simulation alive):
@@ -120,14 +127,19 @@ steps from one to the other), x and y (M float64), holder (M int32: the robot ho
                                const World& w = v.world();
                                return read_only(v.owner, w.puck_x.data(), {v.size(), 2},
                                                 {8, bytes_between(w.puck_x.data(), w.puck_y.data())});
-                             })
+                             },
+                             "M x 2 float64: x_m, y_m.")
       .def_property_readonly("x",
-                             [](const PucksView& v) { return read_only(v.owner, v.world().puck_x.data(), {v.size()}, {8}); })
+                             [](const PucksView& v) { return read_only(v.owner, v.world().puck_x.data(), {v.size()}, {8}); },
+                             "M float64: x_m.")
       .def_property_readonly("y",
-                             [](const PucksView& v) { return read_only(v.owner, v.world().puck_y.data(), {v.size()}, {8}); })
+                             [](const PucksView& v) { return read_only(v.owner, v.world().puck_y.data(), {v.size()}, {8}); },
+                             "M float64: y_m.")
       .def_property_readonly("holder", [](const PucksView& v) {
-        return read_only(v.owner, v.world().puck_holder.data(), {v.size()}, {static_cast<py::ssize_t>(sizeof(int))});
-      });
+            return read_only(v.owner, v.world().puck_holder.data(), {v.size()},
+                             {static_cast<py::ssize_t>(sizeof(int))});
+          },
+          "M int32: the robot holding it, -1 on the floor.");
 
   py::class_<StateView>(m, "ControllerState", R"doc(
 What a robot's controller is doing (Controller::state()): behaviour in the paper's words
@@ -136,13 +148,13 @@ What a robot's controller is doing (Controller::state()): behaviour in the paper
 navigator, antibody_level (A_i) and antibody_concentration (a_i) as read-only views into the controller, the
 acting antibody `winner` 1..N (0 before any), and the antigens' epitopes as 5-bit ints (S1 the highest bit).
 )doc")
-      .def_readonly("behaviour", &StateView::behaviour)
-      .def_readonly("goal_sector", &StateView::goal_sector)
-      .def_readonly("antibody_level", &StateView::antibody_level)
-      .def_readonly("antibody_concentration", &StateView::antibody_concentration)
-      .def_readonly("winner", &StateView::winner)
-      .def_readonly("obstacle_epitope", &StateView::obstacle_epitope)
-      .def_readonly("goal_epitope", &StateView::goal_epitope)
+      .def_readonly("behaviour", &StateView::behaviour, "The behaviour in charge.")
+      .def_readonly("goal_sector", &StateView::goal_sector, "1..5, 0 for none.")
+      .def_readonly("antibody_level", &StateView::antibody_level, "A_i: a view.")
+      .def_readonly("antibody_concentration", &StateView::antibody_concentration, "a_i: a view.")
+      .def_readonly("winner", &StateView::winner, "The acting antibody 1..N, 0 before any.")
+      .def_readonly("obstacle_epitope", &StateView::obstacle_epitope, "The IR bits, S1 the highest.")
+      .def_readonly("goal_epitope", &StateView::goal_epitope, "The one-hot goal sector.")
       .def("__repr__", [](const StateView& s) {
         return fmt::format("ControllerState(behaviour={:?}, goal_sector={}, winner={})", s.behaviour, s.goal_sector,
                            s.winner);

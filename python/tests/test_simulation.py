@@ -137,3 +137,9 @@ def test_counters_and_clusters():
     assert sim.counters["pickups"] == outcome.pickups > 0
     assert sim.controller_state(0).behaviour in {"immune-network", "turn-after-backup"}
     assert np.isfinite(sim.controller_state(1).antibody_concentration).all()
+
+
+def test_invariants_can_be_checked_at_every_step():
+    sim = stigmergy.Simulation(controller="rules", seed=3, check_invariants=True)
+    checked = sim.run(max_minutes=2)
+    assert checked.to_dict() == stigmergy.Simulation(controller="rules", seed=3).run(max_minutes=2).to_dict()
