@@ -60,7 +60,7 @@ ManyResult run_many(const std::vector<Scenario>& scenarios, const ManyOptions& o
     const auto period = std::chrono::duration<double>(std::max(0.001, options.poll_period_s));
     while (workers_left > 0) {
       finished.wait_for(lock, period, [&] { return workers_left == 0; });
-      if (workers_left > 0 && options.poll) {
+      if (workers_left > 0 && options.poll && !stop.load()) {  // once told to stop, no more asking
         lock.unlock();
         if (!options.poll()) stop = true;
         lock.lock();
