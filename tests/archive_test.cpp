@@ -94,16 +94,24 @@ TEST(Archive, CorruptOrForeignBytesAreBadInputNeverACrash) {
     EXPECT_THROW(restore_world(s, std::string_view(bytes).substr(0, n)), InputError);
   }
   EXPECT_THROW(restore_world(s, bytes + "x"), InputError);
-  // Flipped bytes: refused, or a different but valid world; never a crash or a hang (run under ASan).
-  for (std::size_t i = 0; i < bytes.size(); i += 13) {
+  // Changed bytes: refused, or a different but valid world that steps on; never a crash, a hang or undefined
+  // behaviour (the sanitizer build runs this with ASan and UBSan).
+  Rng rng(3);
+  int refused = 0, stepped = 0;
+  for (int k = 0; k < 1500; ++k) {
     std::string bad = bytes;
-    bad[i] = static_cast<char>(bad[i] ^ 0x5a);
+    const std::size_t i = k < 500 ? static_cast<std::size_t>(k) * bytes.size() / 500 : rng.below(bytes.size());
+    bad[i] = static_cast<char>(k % 2 ? bad[i] ^ (1 << (k % 8)) : static_cast<int>(rng.below(256)));
     try {
       World x = restore_world(s, bad);
       advance(s, x, 20);
+      ++stepped;
     } catch (const InputError&) {
+      ++refused;
     }
   }
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(stepped, 0);
   Scenario other = s;
   other.robots.count = 3;
   EXPECT_THROW(restore_world(other, bytes), InputError);

@@ -113,6 +113,7 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
     for (int i = 0; i < network_.size(); ++i) {
       in.get(state_.level[i]);
       in.get(state_.concentration[i]);
+      in.require(std::isfinite(state_.level[i]) && std::isfinite(state_.concentration[i]), "immune.levels");
     }
     goal_ = in.get_int(kNoGoal, kSectors - 1, "immune.goal");
     winner_ = in.get_int(-1, network_.size() - 1, "immune.winner");
@@ -120,6 +121,7 @@ class ImmuneNavigator final : public Controller, public ObservableNetwork {
     in.require(obstacle_ < 32u, "immune.obstacle_epitope");
     in.get(updated_);
     in.get(target_rad_);
+    in.require(std::isfinite(target_rad_), "immune.target_rad");
     in.get(turn_back_sign_);
     in.require(turn_back_sign_ == 1.0 || turn_back_sign_ == -1.0, "immune.turn_back_sign");
   }

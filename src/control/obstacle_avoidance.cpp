@@ -79,6 +79,7 @@ void ObstacleAvoidance::restore(ArchiveReader& in) {
   in.require(direction_ == 1.0 || direction_ == -1.0, "rule5.direction");
   in.get(turned_rad_);
   in.get(last_heading_rad_);
+  in.require(std::isfinite(turned_rad_) && std::isfinite(last_heading_rad_), "rule5.angles");
   in.get(escaping_);
 }
 

@@ -93,6 +93,7 @@ class Rules final : public Controller {
     in.get_enum(mode_, 4, "rules.mode");
     goal_ = in.get_int(kNoGoal, kSectors - 1, "rules.goal");
     in.get(target_rad_);
+    in.require(std::isfinite(target_rad_), "rules.target_rad");
   }
 
  private:

@@ -2,6 +2,8 @@
 // (a field added to a type must be added to its list here; the size checks below stop the build until it is).
 #include "stigmergy/archive.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "stigmergy/error.hpp"
@@ -189,6 +191,29 @@ void robot_fields(Io& a, Robot& r) {
   a.io(in.backup_ended);
 }
 
+// Counters far below overflow, so that stepping on from a restored world cannot overflow them.
+constexpr std::int64_t kCountLimit = std::int64_t{1} << 62;
+
+// What step() can rely on in a robot it did not make itself: no NaN anywhere, finite poses, velocities and
+// command anchors (a turn's angle and a clearance may be infinite), a back-up no longer than Rule 2's.
+bool robot_plausible(const Robot& r, const Derived& d) {
+  const double finite[] = {r.x_m, r.y_m, r.theta_rad, r.cos_theta, r.sin_theta, r.v_mps, r.omega_radps,
+                           r.gripper_clearance.x_m, r.gripper_clearance.y_m, r.contact_clearance.x_m,
+                           r.contact_clearance.y_m, r.command.x0_m, r.command.y0_m, r.command.t0_s,
+                           r.command.heading_rad, r.command.cos_heading, r.command.sin_heading,
+                           r.command.turn_rate_radps, r.readings.time_s, r.readings.pose.x_m, r.readings.pose.y_m,
+                           r.readings.pose.theta_rad};
+  for (double v : finite)
+    if (!std::isfinite(v)) return false;
+  for (double v : r.readings.concentration)
+    if (!std::isfinite(v)) return false;
+  const double not_nan[] = {r.gripper_clearance.scoop_slack2, r.gripper_clearance.microswitch_slack2,
+                            r.contact_clearance.slack_m, r.command.turn_left_rad};
+  for (double v : not_nan)
+    if (std::isnan(v)) return false;
+  return r.backup_steps_left >= 0 && r.backup_steps_left <= d.backup_steps;
+}
+
 void header(ArchiveWriter& out, std::uint32_t magic) {
   out.put(magic);
   out.put(kFormatVersion);
@@ -201,11 +226,17 @@ void check_header(ArchiveReader& in, std::uint32_t magic) {
   in.require(in.get<std::uint32_t>() == 0x01020304, "its byte order");
 }
 
-// A grid's lists must be well formed before anything follows them: every index in range, every item in at
-// most one list once (no cycle), and cell_of naming the list that holds it.
-bool grid_consistent(const CellGrid& g, std::size_t items) {
-  if (g.cols < 1 || g.rows < 1 || g.head.size() != static_cast<std::size_t>(g.cols) * static_cast<std::size_t>(g.rows))
+// A grid's lists must be well formed before anything follows them: its geometry that of reset() over the
+// arena, every index in range, every item in at most one list once (no cycle), and cell_of naming the list
+// that holds it.
+bool grid_consistent(const Scenario& s, const CellGrid& g, std::size_t items) {
+  if (!std::isfinite(g.cell_m) || !(g.cell_m > 0.0) || s.arena.width_m / g.cell_m > 1e7 ||
+      s.arena.height_m / g.cell_m > 1e7)
     return false;
+  CellGrid fresh;
+  fresh.reset(s.arena.width_m, s.arena.height_m, g.cell_m, 0);
+  if (g.inv_cell != fresh.inv_cell || g.cols != fresh.cols || g.rows != fresh.rows) return false;
+  if (g.head.size() != static_cast<std::size_t>(g.cols) * static_cast<std::size_t>(g.rows)) return false;
   if (g.next.size() != items || g.cell_of.size() != items) return false;
   std::vector<char> seen(items, 0);
   const int n = static_cast<int>(items);
@@ -299,7 +330,7 @@ World restore_world(const Scenario& s, std::string_view bytes, const RobotContro
   w.derived = derive(s);
   Loader a{in};
   a.io(w.step);
-  in.require(w.step >= 0, "step");
+  in.require(w.step >= 0 && w.step < kCountLimit, "step");
   a.io(w.time_s);
   in.require(w.time_s == static_cast<double>(w.step) * s.motion.dt_s, "time_s (another scenario's dt_s)");
   const auto m = in.get<std::uint64_t>();
@@ -320,15 +351,23 @@ World restore_world(const Scenario& s, std::string_view bytes, const RobotContro
              "pucks (another scenario's puck count)");
   grid_fields(a, w.puck_grid);
   grid_fields(a, w.robot_grid);
-  in.require(grid_consistent(w.puck_grid, n), "the puck grid");
-  in.require(grid_consistent(w.robot_grid, static_cast<std::size_t>(m)), "the robot grid");
-  for (const Robot& r : w.robots)
+  in.require(grid_consistent(s, w.puck_grid, n), "the puck grid");
+  in.require(grid_consistent(s, w.robot_grid, static_cast<std::size_t>(m)), "the robot grid");
+  for (const Robot& r : w.robots) {
     in.require(r.held_puck >= -1 && r.held_puck < static_cast<int>(n), "a robot's held puck");
+    in.require(robot_plausible(r, w.derived), "a robot's state");
+  }
   for (int h : w.puck_holder) in.require(h >= kFloor && h < static_cast<int>(m), "a puck's holder");
+  for (std::size_t p = 0; p < n; ++p)  // inside the arena, as the gripper keeps them
+    in.require(w.puck_x[p] >= 0.0 && w.puck_x[p] <= s.arena.width_m && w.puck_y[p] >= 0.0 &&
+                   w.puck_y[p] <= s.arena.height_m,
+               "a puck's position");
   a.io(w.counters.pickups);
   a.io(w.counters.drops);
   a.io(w.counters.wall_contacts);
   a.io(w.counters.robot_contacts);
+  for (std::int64_t c : {w.counters.pickups, w.counters.drops, w.counters.wall_contacts, w.counters.robot_contacts})
+    in.require(c >= 0 && c < kCountLimit, "a counter");
   in.require(in.at_end(), "its length (bytes after the end)");
   if (const std::string broken = check_invariants(s, w); !broken.empty())
     throw InputError(Problem{"saved world", "", "", fmt::format("breaks an invariant: {}", broken)});
