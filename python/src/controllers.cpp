@@ -275,7 +275,8 @@ void attach_python_controller(Simulation& sim, py::object controller) {
     for (int i = 0; i < m; ++i) {
       py::object o = controller(sim.scenario);
       if (!py::hasattr(o, "decide"))
-        throw py::type_error(fmt::format("the controller factory {} made {} for robot {}, which has no decide(readings, rng)",
+        throw py::type_error(fmt::format("the controller factory {} made {} for robot {}, which has no "
+                                         "decide(readings, rng)",
                                          describe(controller), describe(o), i));
       made.append(o);
     }
@@ -326,7 +327,8 @@ void raise_pending_error(Simulation& sim) {
     throw py::error_already_set();
   }
   const py::handle type = controller_error_type;
-  const std::string message = fmt::format("the Python controller of robot {} at t = {} s {}", e.robot, e.time_s, e.message);
+  const std::string message =
+      fmt::format("the Python controller of robot {} at t = {:.2f} s {}", e.robot, e.time_s, e.message);
   if (e.cause) py::raise_from(*e.cause, type.ptr(), message.c_str());
   else PyErr_SetString(type.ptr(), message.c_str());
   // The robot and the time as attributes too.

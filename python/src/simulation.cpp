@@ -370,7 +370,8 @@ first puck).
       .def_readonly("count", &Clusters::count, "The number of clusters.")
       .def_readonly("largest", &Clusters::largest, "The largest cluster's size.")
       .def_readonly("labels", &Clusters::labels, "Each puck's cluster (M int32, a copy).")
-      .def("__repr__", [](const Clusters& c) { return fmt::format("Clusters(count={}, largest={})", c.count, c.largest); });
+      .def("__repr__",
+           [](const Clusters& c) { return fmt::format("Clusters(count={}, largest={})", c.count, c.largest); });
 
   py::class_<Simulation>(m, "Simulation", R"doc(
 One seeded run of a scenario, stepped from Python. The same scenario, controller and seed give bit for bit
@@ -429,7 +430,8 @@ On a fresh simulation this is exactly `stigmergy run`.
               c = count_clusters(s.scenario, *s.world);
               labels = cluster_labels(s.scenario, *s.world);
             }
-            return Clusters{c.clusters, c.largest, py::array_t<int>(static_cast<py::ssize_t>(labels.size()), labels.data())};
+            const auto n = static_cast<py::ssize_t>(labels.size());
+            return Clusters{c.clusters, c.largest, py::array_t<int>(n, labels.data())};
           },
           "The clusters now (Clusters).")
       .def("copy", &copy_of, "An independent simulation that continues exactly as this one would.")

@@ -130,10 +130,14 @@ steps from one to the other), x and y (M float64), holder (M int32: the robot ho
                              },
                              "M x 2 float64: x_m, y_m.")
       .def_property_readonly("x",
-                             [](const PucksView& v) { return read_only(v.owner, v.world().puck_x.data(), {v.size()}, {8}); },
+                             [](const PucksView& v) {
+                               return read_only(v.owner, v.world().puck_x.data(), {v.size()}, {8});
+                             },
                              "M float64: x_m.")
       .def_property_readonly("y",
-                             [](const PucksView& v) { return read_only(v.owner, v.world().puck_y.data(), {v.size()}, {8}); },
+                             [](const PucksView& v) {
+                               return read_only(v.owner, v.world().puck_y.data(), {v.size()}, {8});
+                             },
                              "M float64: y_m.")
       .def_property_readonly("holder", [](const PucksView& v) {
             return read_only(v.owner, v.world().puck_holder.data(), {v.size()},

@@ -56,11 +56,11 @@ def test_a_controller_that_raises_names_the_robot_and_the_time():
     with pytest.raises(stigmergy.ControllerError) as caught:
         sim.run(max_minutes=1)
     e = caught.value
-    assert str(e) == "the Python controller of robot 1 at t = 2 s raised ValueError: no idea where to go"
+    assert str(e) == "the Python controller of robot 1 at t = 2.00 s raised ValueError: no idea where to go"
     assert (e.robot, e.time_s) == (1, 2.0)
     assert isinstance(e.__cause__, ValueError) and isinstance(e, RuntimeError)
     assert sim.steps == 201  # the step of the decision at t = 2 s is complete; the world is consistent
-    with pytest.raises(stigmergy.ControllerError, match="robot 1 at t = 2.1 s"):
+    with pytest.raises(stigmergy.ControllerError, match="robot 1 at t = 2.10 s"):
         sim.step(100)  # the simulation can go on (and the controller fails again at its next decision)
     assert sim.steps == 211
 
@@ -78,7 +78,7 @@ def test_a_controller_that_returns_garbage(answer, message):
         def decide(self, readings, rng):
             return answer
 
-    with pytest.raises(stigmergy.ControllerError, match=r"robot 0 at t = 0 s " + message):
+    with pytest.raises(stigmergy.ControllerError, match=r"robot 0 at t = 0.00 s " + message):
         stigmergy.Simulation(controller=Garbage).step(5)
 
 
@@ -117,7 +117,7 @@ def test_a_batched_controller_with_the_wrong_answers():
         def decide_batch(self, batch, rngs):
             raise KeyError("x")
 
-    with pytest.raises(stigmergy.ControllerError, match="robot 0 at t = 0 s raised KeyError: 'x'"):
+    with pytest.raises(stigmergy.ControllerError, match="robot 0 at t = 0.00 s raised KeyError: 'x'"):
         stigmergy.Simulation(controller=Raising()).step(1)
 
 

@@ -12,11 +12,13 @@ std::unique_ptr<Controller> Controller::clone() const {
 }
 
 void Controller::save(ArchiveWriter&) const {
-  throw InputError(Problem{"controller", "", "", "this controller does not implement save(): its state cannot be saved"});
+  throw InputError(
+      Problem{"controller", "", "", "this controller does not implement save(): its state cannot be saved"});
 }
 
 void Controller::restore(ArchiveReader&) {
-  throw InputError(Problem{"controller", "", "", "this controller does not implement restore(): its state cannot be restored"});
+  throw InputError(
+      Problem{"controller", "", "", "this controller does not implement restore(): its state cannot be restored"});
 }
 
 }  // namespace stigmergy
