@@ -164,6 +164,7 @@ def main():
     parser.add_argument("--robots", type=int, default=2)
     parser.add_argument("--minutes", type=int, default=10)
     args = parser.parse_args()
+    stigmergy.Simulation().run(max_minutes=0)  # the first outcome imports pandas: not part of the timings
     ok = True
     for name, controller in (("per robot", RandomWalk), ("batched", BatchedRandomWalk)):
         for seed in args.seeds:
