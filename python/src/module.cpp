@@ -11,4 +11,5 @@ PYBIND11_MODULE(_stigmergy, m) {
   bind_controllers(m);
   bind_views(m);
   bind_simulation(m);
+  bind_sweep(m);
 }

@@ -8,6 +8,8 @@ import stigmergy
 from stigmergy import _stigmergy
 
 STUB = pathlib.Path(stigmergy.__file__).with_name("_stigmergy.pyi")
+# The pure-Python part of the package (sweep) is annotated in its own source, its own stub.
+PYTHON_SOURCES = [pathlib.Path(stigmergy.__file__).with_name("_sweep.py")]
 PROTOCOLS = {"RobotController", "BatchController"}  # typing-only: the stubs' names for the controller shapes
 
 
@@ -29,9 +31,9 @@ def test_every_public_name_has_a_docstring():
 
 
 def test_the_stubs_list_the_modules_names():
-    tree = ast.parse(STUB.read_text())
-    classes = {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
-    functions = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    body = [n for path in [STUB, *PYTHON_SOURCES] for n in ast.parse(path.read_text()).body]
+    classes = {n.name: n for n in body if isinstance(n, ast.ClassDef)}
+    functions = {n.name for n in body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
     assert set(classes) - PROTOCOLS | functions == set(stigmergy.__all__)
     for name, node in classes.items():
         if name in PROTOCOLS or issubclass(getattr(stigmergy, name), BaseException):

@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "io/experiment_file.hpp"
 #include "io/toml_reader.hpp"
-#include "stigmergy/sweep.hpp"
 
 namespace stigmergy {
 
@@ -44,9 +44,12 @@ void check_value(const Experiment& e, const std::string& key, const KeyValue& va
     for (const Problem& p : error.problems()) {
       if (problems.has_key(p.key)) continue;
       // A problem with another key (pucks that no longer fit a narrower arena) says which value caused it.
-      const bool own = p.allowed.find("(line ") != std::string::npos;
+      // A value from a table built in memory (line 0: stigmergy.sweep's dict) has no line to tell them apart.
+      const bool own = line > 0 ? p.allowed.find("(line ") != std::string::npos : p.key == key;
       problems.add(p.key, p.value,
-                   own ? p.allowed : fmt::format("{} (with {} = {}, line {})", p.allowed, key, to_string(value), line));
+                   own ? p.allowed
+                       : fmt::format("{} (with {} = {}{})", p.allowed, key, to_string(value),
+                                     line > 0 ? fmt::format(", line {}", line) : std::string()));
     }
   }
 }
@@ -90,8 +93,7 @@ void read_range(const toml::table& range, const std::string& key, Factor& f, Pro
 
 }  // namespace
 
-Experiment parse_experiment(const std::string& text, const std::string& path) {
-  const toml::table root = parse_toml_text(text, path);
+Experiment parse_experiment_table(const toml::table& root, const std::string& path, const std::string& base_dir) {
   Experiment e;
   e.source = path;
   e.name = std::filesystem::path(path).stem().string();
@@ -131,7 +133,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
   if (e.replicates < 1 || e.replicates > kMaxReplicates)
     problems.add("replicates", fmt::format("{}", e.replicates),
                  fmt::format("must be an integer in [1, {}]", kMaxReplicates) + where("replicates"));
-  if (max_minutes && *max_minutes < 1)
+  if (max_minutes && *max_minutes < 1 && !problems.has_key("max_minutes"))  // not after "must be an integer"
     problems.add("max_minutes", fmt::format("{}", *max_minutes), "must be at least 1" + where("max_minutes"));
   if (!problems.empty()) problems.throw_if_any();
 
@@ -139,7 +141,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
   // experiment's seed and cap.
   if (!scenario_file.empty()) {
     std::filesystem::path p(scenario_file);
-    if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
     try {
       e.scenario = load_scenario(p.string());
     } catch (const InputError& error) {
@@ -296,6 +298,10 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
     throw InputError(Problem{path, "replicates", fmt::format("{} x {} design points", e.replicates, points),
                              fmt::format("at most {} runs in one experiment", kMaxRuns)});
   return e;
+}
+
+Experiment parse_experiment(const std::string& text, const std::string& path) {
+  return parse_experiment_table(parse_toml_text(text, path), path, std::filesystem::path(path).parent_path().string());
 }
 
 Experiment load_experiment(const std::string& path) { return parse_experiment(read_text_file(path), path); }

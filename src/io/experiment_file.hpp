@@ -1,0 +1,19 @@
+// An experiment from a TOML table already in memory: what an experiment file holds, built by another front
+// end (the Python module's stigmergy.sweep({...}) builds the table from a dict). The same checks and messages
+// as a file's; a table built in memory has no lines, so the messages name none.
+#pragma once
+
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "stigmergy/sweep.hpp"
+
+namespace stigmergy {
+
+// `source` names the experiment in messages (a file's path, or "sweep"), and its stem is the default name;
+// a relative `scenario` or `network` path is taken from `base_dir` (a file's directory; empty: the working
+// directory).
+Experiment parse_experiment_table(const toml::table& root, const std::string& source, const std::string& base_dir);
+
+}  // namespace stigmergy
