@@ -1,11 +1,15 @@
 """stigmergy.sweep: the command line's sweep, its tables as DataFrames; files and dicts; bad input."""
 
+import _thread
+import threading
+import time
+
 import pandas as pd
 import pytest
 
 import stigmergy
 from stigmergy._sweep import _read_tables
-from conftest import run_cli
+from conftest import SOURCE, run_cli
 from test_simulation import busy_other_thread
 
 # Short runs (12 simulated minutes, 2 replicates), as the C++ sweep tests use them.
@@ -145,3 +149,51 @@ def test_wrong_types_are_type_errors():
         stigmergy.sweep({**MORRIS, "morris": {3: 4}})
     with pytest.raises(TypeError):
         stigmergy.sweep(MORRIS, jobs="two")
+
+
+def test_an_experiment_with_reproduces_report_gives_its_tables():
+    result = stigmergy.sweep(SOURCE / "data" / "experiments" / "paper.toml", jobs=2, replicates=1, max_minutes=5)
+    assert result.report == "reproduce" and result.total_runs == 6
+    assert sorted(result.tables) == ["comparisons", "curves", "runs", "sample_runs", "summary"]
+    assert result.points is None and result.effects is None
+    assert sorted(set(result.runs.controller)) == ["immune", "random", "rules"]
+
+
+def interrupt_when(ready):
+    """Ctrl-C (as the terminal sends it: the main thread's KeyboardInterrupt) once ready() holds."""
+    def wait():
+        deadline = time.monotonic() + 60
+        while not ready() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        _thread.interrupt_main()
+
+    t = threading.Thread(target=wait)
+    t.start()
+    return t
+
+
+def test_ctrl_c_stops_a_sweep_and_keeps_its_journal(tmp_path):
+    journal = tmp_path / "s" / ".journal.jsonl"
+    long = {**MORRIS, "replicates": 100, "max_minutes": 240}  # 900 runs of four simulated hours: a minute of work
+
+    def some_runs_done():
+        return journal.exists() and len(journal.read_text().splitlines()) > 2
+
+    t = interrupt_when(some_runs_done)
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        stigmergy.sweep(long, jobs=2, out=tmp_path / "s")
+    t.join()
+    assert time.monotonic() - start < 30
+    done = len(journal.read_text().splitlines()) - 1  # the header, then one line per finished run
+    assert 1 < done < 900 and not (tmp_path / "s" / "runs.csv").exists()
+
+
+def test_ctrl_c_stops_a_run():
+    sim = stigmergy.Simulation(controller="random", robots=2, seed=1)
+    t = interrupt_when(lambda: sim.steps > 0)
+    with pytest.raises(KeyboardInterrupt):
+        sim.run(max_minutes=100_000)
+    t.join()
+    assert 0 < sim.minute < 100_000
+    sim.step(1)  # the simulation is still usable
