@@ -38,15 +38,14 @@ add_custom_target(stigmergy_python_package ALL DEPENDS ${copied})
 add_dependencies(_stigmergy stigmergy_python_package)
 
 if(STIGMERGY_BUILD_TESTS)
-  # pytest (Debian's python3-pytest), one CTest test per file, with the interpreter the module was built for.
+  # pytest (Debian's python3-pytest) with the interpreter the module was built for: the whole of python/tests in
+  # one process, since starting Python with numpy and pandas costs more than most of the tests (one CTest test
+  # per file took 4x as long); pytest's output names the failing file and test.
   set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "STIGMERGY_BINARY=$<TARGET_FILE:stigmergy>"
     "STIGMERGY_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
-  file(GLOB STIGMERGY_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
-  foreach(t ${STIGMERGY_PYTHON_TESTS})
-    get_filename_component(name ${t} NAME_WE)
-    add_test(NAME Python.${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
-    set_tests_properties(Python.${name} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 300)
-  endforeach()
+  add_test(NAME Python.pytest
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rfE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 300)
   # The examples, as users run them (quick settings).
   add_test(NAME Python.example.random_walk
     COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/random_walk.py --seeds 1 2 --minutes 3)
