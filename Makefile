@@ -39,12 +39,16 @@ bench: build
 	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	./$(BUILD_DIR)/stigmergy bench --controller random --robots 2
 
+# Without the slow behaviour runs and the report's browser tests (their cost is the browser, not our code);
+# the sanitize preset leaves out the window (stigmergy-view), whose model is still tested.
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E Behaviour"
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser'"
 
-# ThreadSanitizer on the tests of the parallel sweep runner: reproduce and sweep, in process and through the binary.
+# ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
+# 2 and 8 workers, killed and resumed (reproduce and sweep).
+TSAN_TESTS := ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay
 tsan:
-	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R 'Reproduce|SweepCli'"
+	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R '$(TSAN_TESTS)'"
 
 clean:
 	rm -rf build build-debug build-sanitize build-tsan build-fuzz

@@ -533,6 +533,7 @@ const std::vector<BadInput>& cases() {
        {"plot", "{dir}"},
        {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json), of `stigmergy reproduce` "
         "(curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"}},
+#ifdef STIGMERGY_VIEW_BINARY
       // stigmergy view: checked before any window opens (so with or without a display).
       {"ViewReplayDirMissing", nullptr, {"view", "--replay", "{dir}/nothing"},
        {"--replay = {dir}/nothing: no such directory"}},
@@ -553,6 +554,15 @@ const std::vector<BadInput>& cases() {
        {"--speed = -2: a real-time factor in [0, 1000000] (0: as fast as it goes)"}},
       {"ViewNoRobots", nullptr, {"view", "--robots", "0"}, {"--robots: robots.count = 0: must be an integer in [1, 100000]"}},
       {"ViewNoDisplay", nullptr, {"view"}, {"no display: set DISPLAY or use xvfb-run"}, Setup::kNoDisplay},
+#else
+      // A build without the window (the sanitize and tsan presets): `stigmergy view` says so.
+      {"ViewNotBuilt",
+       nullptr,
+       {"view"},
+       {"view: the viewer was not built (" + (fs::path(STIGMERGY_BINARY).parent_path() / "stigmergy-view").string() +
+        " is missing): install its packages with `make deps` (libglfw3-dev, libimgui-dev, libgl-dev) and build "
+        "again"}},
+#endif
   };
   return rows;
 }
