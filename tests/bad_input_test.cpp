@@ -88,8 +88,8 @@ const std::vector<BadInput>& cases() {
       {"MorePucksThanFitOnTheGrid",
        "[pucks]\ncount = 5000\n",
        {"run"},
-       {"{file}: pucks.count = 5000: more pucks than fit on a grid in a 0.9 x 0.9 m arena with radius 0.015 m (at most "
-        "841) (line 2)"}},
+       {"{file}: pucks.count = 5000: more pucks than fit on the layout's 71 x 71 grid in a 0.9 x 0.9 m arena with "
+        "radius 0.015 m (at most 841) (line 2)"}},
       {"MorePucksThanFitAtRandom",
        "[pucks]\ncount = 2000\nlayout = \"random\"\n",
        {"run"},
@@ -504,8 +504,8 @@ const std::vector<BadInput>& cases() {
       {"ExperimentValueBreaksAnotherKey",
        "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.2]\n",
        {SWEEP},
-       {"{file}: pucks.count = 49: more pucks than fit on a grid in a 0.2 x 0.9 m arena with radius 0.015 m (at most "
-        "145) (with arena.width_m = 0.2, line 3)"},
+       {"{file}: pucks.count = 49: more pucks than fit on the layout's 7 x 7 grid in a 0.2 x 0.9 m arena with "
+        "radius 0.015 m (at most 25) (with arena.width_m = 0.2, line 3)"},
        Setup::kExperiment},
       {"ExperimentCombinationThatCannotRun",
        "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.3, 0.9]\n[[factor]]\nkey = \"robots.count\"\nvalues = [2, 40]\n",

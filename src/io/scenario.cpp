@@ -69,12 +69,20 @@ void validate(const Scenario& s) {
       int cols = 0, rows = 0;
       grid_shape(s.pucks.count, cols, rows);
       const double pitch = std::min(s.arena.width_m / (cols + 1), s.arena.height_m / (rows + 1));
-      if (pitch < 2.0 * r)
+      if (pitch < 2.0 * r) {
+        // The layout's grid is near square (grid_shape), so the bound is the largest count whose grid fits,
+        // not the arena's rectangle of cells.
+        int most = s.pucks.count - 1;
+        for (; most > 0; --most) {
+          int c2 = 0, r2 = 0;
+          grid_shape(most, c2, r2);
+          if (std::min(s.arena.width_m / (c2 + 1), s.arena.height_m / (r2 + 1)) >= 2.0 * r) break;
+        }
         problems.add("pucks.count", fmt::format("{}", s.pucks.count),
-                     fmt::format("more pucks than fit on a grid in a {} x {} m arena with radius {} m (at most {})",
-                                 s.arena.width_m, s.arena.height_m, r,
-                                 static_cast<long long>(std::floor(s.arena.width_m / (2 * r)) - 1) *
-                                     static_cast<long long>(std::floor(s.arena.height_m / (2 * r)) - 1)));
+                     fmt::format("more pucks than fit on the layout's {} x {} grid in a {} x {} m arena with radius "
+                                 "{} m (at most {})",
+                                 cols, rows, s.arena.width_m, s.arena.height_m, r, most));
+      }
     } else if (s.pucks.count * std::numbers::pi * r * r > 0.4 * area) {
       // Random sequential placement jams near 55% cover; 40% keeps it quick and sure.
       problems.add("pucks.count", fmt::format("{}", s.pucks.count),
