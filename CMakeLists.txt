@@ -15,6 +15,7 @@ option(STIGMERGY_TSAN "Build with ThreadSanitizer (for the parallel reproduce ru
 option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
 option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STIGMERGY_MPI "Build the MPI plugin for sweeps across MPI ranks, when Open MPI is installed" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -65,6 +66,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIGMERGY_SANITIZE AND NOT STIGME
 endif()
 
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# src/mpi/ is the MPI plugin, built apart below: the core library never includes mpi.h (STYLE.md).
+list(FILTER STIGMERGY_SOURCES EXCLUDE REGEX "/src/mpi/")
 # The experiment `stigmergy reproduce` runs, compiled in from its file so that the two never differ.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/experiments/paper.toml PAPER_EXPERIMENT_TOML)
 configure_file(src/experiment/paper_experiment.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_experiment.cpp @ONLY)
@@ -75,11 +78,38 @@ target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_js
   PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# dlopen of the MPI plugin (in libc since glibc 2.34; named for older ones).
+target_link_libraries(stigmergy_core PRIVATE ${CMAKE_DL_LIBS})
+
+# The MPI plugin, stigmergy_mpi.so beside the binary: the one file that includes mpi.h and links libmpi. The
+# binary loads it with dlopen only when an MPI launcher started it (src/experiment/mpi_job.cpp), so that run,
+# bench, the tests and a sweep on one machine never load MPI. Without an MPI library the binary is built all
+# the same and says so under mpirun.
+# FindMPI's C component wants the C language; the plugin itself is C++ calling MPI's C interface.
+# The sanitizer and fuzz presets leave it out (STIGMERGY_MPI=OFF): Open MPI's own leaks and threads are not
+# ours to check, and its tests start real mpirun jobs, which the CI's main build runs once.
+if(STIGMERGY_MPI)
+  enable_language(C)
+  find_package(MPI COMPONENTS C)
+endif()
+if(STIGMERGY_MPI AND MPI_C_FOUND)
+  add_library(stigmergy_mpi MODULE src/mpi/mpi_plugin.cpp)
+  target_include_directories(stigmergy_mpi PRIVATE src)
+  target_link_libraries(stigmergy_mpi PRIVATE stigmergy_flags MPI::MPI_C)
+  set_target_properties(stigmergy_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+    CXX_VISIBILITY_PRESET hidden)
+  find_program(STIGMERGY_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+elseif(STIGMERGY_MPI)
+  message(STATUS "No MPI (install libopenmpi-dev): stigmergy is built without its MPI plugin")
+endif()
 
 file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
 add_executable(stigmergy ${STIGMERGY_APP_SOURCES})
 target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
 set_target_properties(stigmergy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(TARGET stigmergy_mpi)
+  add_dependencies(stigmergy stigmergy_mpi)  # built with the binary, so that mpirun finds it beside it
+endif()
 
 if(STIGMERGY_BUILD_TESTS)
   enable_testing()
@@ -90,6 +120,10 @@ if(STIGMERGY_BUILD_TESTS)
   target_include_directories(stigmergy_tests PRIVATE src tests)
   target_link_libraries(stigmergy_tests PRIVATE stigmergy_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
+  if(TARGET stigmergy_mpi AND STIGMERGY_MPIEXEC)
+    # The MPI tests start the binary under mpirun; without MPI they are skipped, saying why.
+    target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_MPIEXEC="${STIGMERGY_MPIEXEC}")
+  endif()
   add_dependencies(stigmergy_tests stigmergy)
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stigmergy/mpi_job.hpp"
 #include "stigmergy/scenario.hpp"
 
 namespace stigmergy::cli {
@@ -20,6 +21,11 @@ Action add_bench_command(CLI::App& app);
 Action add_reproduce_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
+Action add_merge_command(CLI::App& app);
+
+// The MPI job this process is a rank of, for sweep and reproduce under mpirun or srun (main.cpp joins it
+// before the command runs); null otherwise.
+MpiJob* current_mpi_job();
 
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.
 struct ScenarioOptions {

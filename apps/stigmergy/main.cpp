@@ -1,13 +1,47 @@
 // stigmergy: a simulator of robots that gather pucks by stigmergy (Tsankova et al. 2005).
-// Exit status: 0 success, 2 bad input (files, options), 1 internal error.
+// Exit status: 0 success, 2 bad input (files, options), 1 internal error or a lost MPI rank.
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <exception>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "stigmergy/error.hpp"
+#include "stigmergy/mpi_job.hpp"
+
+namespace stigmergy::cli {
+
+namespace {
+MpiJob* g_mpi_job = nullptr;
+}
+
+MpiJob* current_mpi_job() { return g_mpi_job; }
+
+}  // namespace stigmergy::cli
+
+namespace {
+
+using stigmergy::MpiJob;
+
+// Prints the error lines and ends with `status`. In an MPI job of several ranks, the whole job ends with it
+// (MPI_Abort); a rank other than 0 lets rank 0 speak first, since every rank reads the same input and rank 0's
+// abort then ends it before it repeats the same lines.
+int fail(MpiJob* job, const std::vector<std::string>& lines, int status) {
+  const bool several = job && job->size() > 1;
+  if (several && job->rank() != 0) std::this_thread::sleep_for(std::chrono::seconds(1));
+  const std::string who = several && job->rank() != 0 ? fmt::format("rank {}: ", job->rank()) : std::string();
+  for (const std::string& line : lines) std::fprintf(stderr, "stigmergy: error: %s%s\n", who.c_str(), line.c_str());
+  std::fflush(stderr);
+  if (several) job->abort(status);
+  return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace stigmergy;
@@ -21,6 +55,7 @@ int main(int argc, char** argv) {
   const cli::Action reproduce = cli::add_reproduce_command(app);
   const cli::Action plot = cli::add_plot_command(app);
   const cli::Action sweep = cli::add_sweep_command(app);
+  const cli::Action merge = cli::add_merge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -33,18 +68,52 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "stigmergy: error: %s (see stigmergy --help)\n", e.what());
     return 2;
   }
+  // MPI only for the commands that use it, and only when a launcher started us: nothing of MPI is loaded
+  // otherwise (mpi_job.hpp).
+  const bool across_ranks = app.got_subcommand("sweep") || app.got_subcommand("reproduce");
+  const MpiLaunch launch = detect_mpi_launch();
+  std::unique_ptr<MpiJob> job;
+  try {
+    if (launch.launched && across_ranks) {
+      job = join_mpi_job(launch);
+      cli::g_mpi_job = job.get();
+    } else if (launch.launched && (launch.size > 1 || launch.rank > 0)) {
+      // Each rank would do the same work into the same files: refuse, from rank 0 alone.
+      if (launch.rank <= 0)
+        std::fprintf(stderr,
+                     "stigmergy: error: %s: started as one of %d MPI processes (%s), but only sweep and reproduce run "
+                     "across MPI ranks: start it without mpirun or srun\n",
+                     app.get_subcommands().front()->get_name().c_str(), launch.size, launch.variable.c_str());
+      return 2;
+    }
+  } catch (const InputError& e) {
+    std::vector<std::string> lines;
+    for (const Problem& p : e.problems()) lines.push_back(p.line());
+    return fail(nullptr, lines, 2);
+  } catch (const std::exception& e) {
+    return fail(nullptr, {e.what()}, 1);
+  }
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("reproduce")) return reproduce();
     if (app.got_subcommand("plot")) return plot();
     if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("merge")) return merge();
     return 2;
   } catch (const InputError& e) {
-    for (const Problem& p : e.problems()) std::fprintf(stderr, "stigmergy: error: %s\n", p.line().c_str());
-    return 2;
+    std::vector<std::string> lines;
+    for (const Problem& p : e.problems()) lines.push_back(p.line());
+    return fail(job.get(), lines, 2);
+  } catch (const RankLost& e) {
+    return fail(job.get(), {e.what()}, 1);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "stigmergy: internal error: %s\n", e.what());
+    const bool several = job && job->size() > 1;
+    if (several && job->rank() != 0) std::this_thread::sleep_for(std::chrono::seconds(1));
+    std::fprintf(stderr, "stigmergy: internal error: %s%s\n",
+                 several && job->rank() != 0 ? fmt::format("rank {}: ", job->rank()).c_str() : "", e.what());
+    std::fflush(stderr);
+    if (several) job->abort(1);
     return 1;
   }
 }

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "recipe.hpp"
 #include "stigmergy/render.hpp"
 #include "stigmergy/reproduce.hpp"
 #include "sweep_progress.hpp"
@@ -17,25 +18,30 @@ namespace {
 struct ReproduceArgs {
   ScenarioOptions scenario;
   int runs = kReproduceDefaultRuns;
-  int jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::string out_dir = "results";
+  int jobs = usable_cpus();
+  std::string out_dir;
   bool resume = false;
   bool figures = true;
   bool check_invariants = kInvariantsByDefault;
+  std::string shard;
 };
 
 int reproduce_command(const ReproduceArgs& args) {
-  ReproduceOptions o;
-  // The design sets the controller of every run: the file's own controller must not fail validation.
-  ScenarioOptions scenario = args.scenario;
-  scenario.controller = std::string(kReproduceControllers[0]);
-  o.base = scenario.build();  // all input checked before anything is written
-  if (args.figures) require_gnuplot();  // a missing gnuplot fails before hours of runs, not after
-  o.runs = args.runs;
+  const ReproduceRecipe recipe{args.scenario, args.runs};
+  Experiment e = build_experiment(recipe);  // all input checked before anything is written
+  const Shard shard = args.shard.empty() ? Shard{} : parse_shard(args.shard);
+  MpiJob* mpi = current_mpi_job();
+  const bool writes_files = (!mpi || mpi->rank() == 0) && shard.count == 0;
+  if (args.figures && writes_files) require_gnuplot();  // a missing gnuplot fails before hours of runs, not after
   SweepOptions s;
-  s.experiment = reproduce_experiment(o);
+  s.experiment = std::move(e);
   s.jobs = args.jobs;
-  s.out_dir = args.out_dir;
+  s.shard = shard;
+  s.mpi = mpi;
+  if (shard.count > 0) s.recipe = recipe_json(recipe);
+  s.out_dir = !args.out_dir.empty() ? args.out_dir
+              : shard.count > 0       ? fmt::format("results/shard-{}-of-{}", shard.index, shard.count)
+                                      : std::string("results");
   s.resume = args.resume;
   s.check_invariants = args.check_invariants;
   // The figures (median and 10-90% bands, a few runs as thin lines) and report.html, from the files just
@@ -55,7 +61,9 @@ Action add_reproduce_command(CLI::App& app) {
   cmd->add_option("--runs", args->runs,
                   fmt::format("Runs per setting (default {}: about two minutes on two idle cores)", kReproduceDefaultRuns))
       ->type_name("N");
-  cmd->add_option("--jobs", args->jobs, "Worker threads (default: the number of cores); results do not depend on it")
+  cmd->add_option("--jobs", args->jobs,
+                  "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
+                  "results do not depend on it")
       ->type_name("J");
   cmd->add_option("--max-minutes", args->scenario.max_minutes,
                   "Cap on simulated minutes; a run reaching it is right-censored")
@@ -69,7 +77,12 @@ Action add_reproduce_command(CLI::App& app) {
                   "robots.speed_mps=0.08")
       ->type_name("KEY=VALUE");
   cmd->add_option("--seed", args->scenario.seed, "Base seed; each run's seed is derived from it")->type_name("S");
-  cmd->add_option("--out", args->out_dir, "Output directory (default results/)")->type_name("DIR");
+  cmd->add_option("--out", args->out_dir, "Output directory (default results/; a shard's results/shard-K-of-N)")
+      ->type_name("DIR");
+  cmd->add_option("--shard", args->shard,
+                  "Run only shard K of N of the runs (a job array's task), into a journal of its own that a rerun "
+                  "resumes; stigmergy merge writes the results once all N are done")
+      ->type_name("K/N");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
   cmd->add_flag("--check-invariants,!--no-check-invariants", args->check_invariants,
                 "Check the world after every step of every run (pucks conserved, robots inside and apart, values "

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "recipe.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/render.hpp"
 #include "stigmergy/sweep.hpp"
@@ -18,37 +19,37 @@ namespace stigmergy::cli {
 
 namespace {
 
-constexpr int kMaxReplicates = 100000;
-
 struct SweepArgs {
   std::string file;
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = usable_cpus();
   std::string out_dir;
   bool resume = false;
   std::optional<int> replicates;
   std::optional<int> max_minutes;
   bool figures = true;
   bool check_invariants = kInvariantsByDefault;
+  std::string shard;
 };
 
 int sweep_command(const SweepArgs& args) {
-  Experiment e = load_experiment(args.file);  // all input checked before anything is written
-  if (args.replicates) {
-    if (*args.replicates < 1 || *args.replicates > kMaxReplicates)
-      throw InputError(Problem{"--replicates", "", fmt::format("{}", *args.replicates),
-                               fmt::format("must be in [1, {}]", kMaxReplicates)});
-    e.replicates = *args.replicates;
-  }
-  if (args.max_minutes) {
-    if (*args.max_minutes < 1)
-      throw InputError(Problem{"--max-minutes", "", fmt::format("{}", *args.max_minutes), "must be at least 1"});
-    e.scenario.measure.max_minutes = *args.max_minutes;
-  }
-  if (args.figures) require_gnuplot();
+  const SweepRecipe recipe{args.file, args.replicates, args.max_minutes};
+  Experiment e = build_experiment(recipe);  // all input checked before anything is written
+  const Shard shard = args.shard.empty() ? Shard{} : parse_shard(args.shard);
+  MpiJob* mpi = current_mpi_job();
+  const bool writes_files = (!mpi || mpi->rank() == 0) && shard.count == 0;
+  if (args.figures && writes_files) require_gnuplot();
   SweepOptions s;
   s.experiment = std::move(e);
   s.jobs = args.jobs;
-  s.out_dir = args.out_dir.empty() ? (std::filesystem::path("results") / s.experiment.name).string() : args.out_dir;
+  s.shard = shard;
+  s.mpi = mpi;
+  if (shard.count > 0) s.recipe = recipe_json(recipe);
+  s.out_dir = !args.out_dir.empty() ? args.out_dir
+              : shard.count > 0
+                  ? (std::filesystem::path("results") / s.experiment.name /
+                     fmt::format("shard-{}-of-{}", shard.index, shard.count))
+                        .string()
+                  : (std::filesystem::path("results") / s.experiment.name).string();
   s.resume = args.resume;
   s.check_invariants = args.check_invariants;
   if (args.figures) s.on_files = [](const std::string& dir) { plot_output_dir(dir, PlotOptions{}); };
@@ -65,10 +66,17 @@ Action add_sweep_command(CLI::App& app) {
       "keys, seeded replicates; writes design.csv, runs.csv, points.csv (and effects.csv, claims.csv), figures "
       "and report.html");
   cmd->add_option("FILE", args->file, "The experiment file (TOML)")->required()->type_name("FILE");
-  cmd->add_option("--jobs", args->jobs, "Worker threads (default: the number of cores); results do not depend on it")
+  cmd->add_option("--jobs", args->jobs,
+                  "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
+                  "results do not depend on it")
       ->type_name("J");
-  cmd->add_option("--out", args->out_dir, "Output directory (default results/NAME, NAME the experiment's)")
+  cmd->add_option("--out", args->out_dir,
+                  "Output directory (default results/NAME, NAME the experiment's; a shard's results/NAME/shard-K-of-N)")
       ->type_name("DIR");
+  cmd->add_option("--shard", args->shard,
+                  "Run only shard K of N of the runs (a job array's task), into a journal of its own that a rerun "
+                  "resumes; stigmergy merge writes the results once all N are done")
+      ->type_name("K/N");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
   cmd->add_option("--replicates", args->replicates, "Seeded runs per design point (overrides the file)")
       ->type_name("N");

@@ -12,6 +12,9 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "stigmergy/mpi_job.hpp"
 
 namespace stigmergy::cli {
 
@@ -102,8 +105,9 @@ class ProgressPrinter {
 
 int run_sweep_with_progress(SweepOptions o, const std::string& what) {
   o.stop = &g_stop;
+  const bool worker = o.mpi && o.mpi->rank() != 0;  // rank 0 alone speaks for an MPI job
   ProgressPrinter printer(what);
-  o.on_progress = [&](const SweepProgress& p) { printer(p); };
+  if (!worker) o.on_progress = [&](const SweepProgress& p) { printer(p); };
   o.on_note = [&](const std::string& text) {
     printer.finish();
     std::fprintf(stderr, "stigmergy: note: %s\n", text.c_str());
@@ -116,21 +120,37 @@ int run_sweep_with_progress(SweepOptions o, const std::string& what) {
     outcome = sweep(o);
   }
   printer.finish();
+  const int signal = g_signal;
+  if (worker) return outcome.complete ? 0 : 128 + (signal ? signal : SIGTERM);
   const std::string journal = (std::filesystem::path(o.out_dir) / kSweepJournal).string();
+  const std::string shard = outcome.shard.count > 0
+                                ? fmt::format(" shard {}/{}", outcome.shard.index, outcome.shard.count)
+                                : std::string();
   if (!outcome.complete) {
-    const int signal = g_signal;
-    std::fprintf(stderr,
-                 "stigmergy: stopped%s: %d of %d runs kept in %s; continue with the same options and --resume\n",
-                 signal == SIGINT ? " by SIGINT" : signal == SIGTERM ? " by SIGTERM" : "",
-                 outcome.resumed_runs + outcome.computed_runs, outcome.total_runs, journal.c_str());
+    const std::string by = !outcome.stopped_by.empty() ? " (" + outcome.stopped_by + ")"
+                           : signal == SIGINT          ? std::string(" by SIGINT")
+                           : signal == SIGTERM         ? std::string(" by SIGTERM")
+                                                       : std::string();
+    std::fprintf(stderr, "stigmergy: stopped%s: %d of %d runs%s kept in %s; continue with the same options%s\n",
+                 by.c_str(), outcome.resumed_runs + outcome.computed_runs, outcome.total_runs,
+                 shard.empty() ? "" : (" of" + shard).c_str(), journal.c_str(),
+                 outcome.shard.count > 0 ? " (a shard resumes by itself)" : " and --resume");
     return 128 + (signal ? signal : SIGINT);  // the shell's convention for a death by signal
   }
   const double capacity_s = outcome.wall_s * outcome.jobs;
-  fmt::print("{}: {} runs ({} resumed, {} computed) in {:.1f} s on {} workers; simulation {:.1f} s = {:.0f}% "
-             "of wall x workers ({:.1f} s of CPU); results in {}\n",
-             what, outcome.total_runs, outcome.resumed_runs, outcome.computed_runs, outcome.wall_s, outcome.jobs,
+  std::string where = fmt::format("{} workers", outcome.jobs);
+  if (outcome.ranks > 1 || o.mpi)
+    where = fmt::format("{} MPI ranks ({} workers; runs per rank {})", outcome.ranks, outcome.jobs,
+                        fmt::join(outcome.runs_by_rank, ", "));
+  fmt::print("{}{}: {} runs ({} resumed, {} computed) in {:.1f} s on {}; simulation {:.1f} s = {:.0f}% "
+             "of wall x workers ({:.1f} s of CPU); {} {}\n",
+             what, shard, outcome.total_runs, outcome.resumed_runs, outcome.computed_runs, outcome.wall_s, where,
              outcome.simulation_s, capacity_s > 0 ? 100.0 * outcome.simulation_s / capacity_s : 0.0,
-             outcome.simulation_cpu_s, o.out_dir);
+             outcome.simulation_cpu_s, shard.empty() ? "results in" : "journal in",
+             shard.empty() ? o.out_dir : journal);
+  if (!shard.empty())
+    std::fprintf(stderr, "stigmergy: note: once all %d shards are done: stigmergy merge SHARD-DIRS... --out DIR\n",
+                 outcome.shard.count);
   return 0;
 }
 

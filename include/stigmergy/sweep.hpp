@@ -98,6 +98,20 @@ std::uint64_t run_seed(const Experiment& e, const Scenario& s, int replicate);
 // The scenario's own value of a factor's key, as the file would write it (one-at-a-time's base point).
 KeyValue scenario_value(const Scenario& s, const std::string& key);
 
+// A share of a sweep's runs, for a job array without MPI (sweep --shard K/N): the run k of the sweep's order
+// (replicate-major, k = replicate x points + point) belongs to shard (k mod N) + 1, so that every shard has
+// some runs of every point. {0, 0}: the whole sweep.
+struct Shard {
+  int index = 0;  // K, 1..N
+  int count = 0;  // N
+  bool operator==(const Shard&) const = default;
+};
+
+// "K/N" as --shard gives it, 1 <= K <= N <= 100000; InputError naming --shard otherwise.
+Shard parse_shard(const std::string& text);
+
+class MpiJob;  // stigmergy/mpi_job.hpp: this process as one rank of an MPI job
+
 struct SweepProgress {
   int total_runs = 0;
   int done_runs = 0;     // journalled, including those resumed
@@ -120,6 +134,17 @@ struct SweepOptions {
   // Called once every run is done, with the directory where the result files are staged (the journal
   // linked in): what it writes there (figures, report.html) is moved into out_dir with them.
   std::function<void(const std::string& dir)> on_files;
+  // Run only this shard's runs, into a journal of its own (its header says K/N): a shard always resumes its
+  // journal (a job array's task that is rerun continues and never repeats a run) and writes no result files;
+  // `stigmergy merge` (merge_shards) does, once every shard is done.
+  Shard shard;
+  // A shard's: how to rebuild the experiment (JSON text of the command line's making), kept in the journal
+  // so that merge needs only the shards' directories.
+  std::string recipe;
+  // One rank of an MPI job, or null for this process alone. Every rank calls sweep() with the same
+  // experiment; rank 0 hands the runs out one at a time as ranks ask, journals them and writes the files,
+  // the others run what they are given and write nothing. Call it from the thread that joined the job.
+  MpiJob* mpi = nullptr;
 };
 
 struct SweepOutcome {
@@ -132,6 +157,12 @@ struct SweepOutcome {
   double simulation_s = 0.0;      // wall time inside run_experiment, summed over workers
   double simulation_cpu_s = 0.0;  // the same in thread CPU time
   int jobs = 1;
+  Shard shard;           // the shard that ran ({0, 0}: the whole sweep); total_runs counts its runs alone
+  int ranks = 1;         // the MPI job's processes (1 without MPI)
+  int rank = 0;          // this process's; a rank other than 0 ran runs for rank 0 and wrote nothing
+  // Rank 0: the runs each rank computed in this call (its threads' and, for rank 0, its own), the balance.
+  std::vector<int> runs_by_rank;
+  std::string stopped_by;  // rank 0: "rank 2 (pid ... on ...) was sent a stop signal", when that stopped the job
 };
 
 inline constexpr const char* kSweepJournal = ".journal.jsonl";
@@ -143,5 +174,21 @@ std::string experiment_fingerprint(const Experiment& e);
 // Runs the experiment into options.out_dir: the journal while it runs, then the result files, staged and
 // moved into place together. Bad options, or a journal of another experiment on --resume, are InputError.
 SweepOutcome sweep(const SweepOptions& options);
+
+struct MergeOptions {
+  Experiment experiment;  // the shards' (the command line rebuilds it from shard_recipe)
+  std::vector<std::string> shard_dirs;
+  std::string out_dir;
+  std::function<void(const std::string& dir)> on_files;  // as SweepOptions::on_files
+};
+
+// The recipe kept in the journal of the shard in `dir`; InputError when `dir` holds no shard's journal.
+std::string shard_recipe(const std::string& dir);
+
+// Checks that the shards in shard_dirs are of this experiment, share their N and together cover every run
+// once (each shard given once, none missing, each complete), then writes into out_dir the result files of the
+// whole sweep, byte-identical to the same sweep on one machine, and a journal of every run (so that plot and
+// --resume treat out_dir as any sweep's). Every problem found is named in one InputError; nothing is written.
+SweepOutcome merge_shards(const MergeOptions& options);
 
 }  // namespace stigmergy

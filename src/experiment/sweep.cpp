@@ -14,12 +14,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/rank_runner.hpp"
 #include "experiment/sweep_journal.hpp"
+#include "experiment/sweep_plan.hpp"
 #include "experiment/sweep_report.hpp"
+#include "experiment/sweep_results.hpp"
 #include "experiment/sweep_runner.hpp"
 #include "stigmergy/error.hpp"
+#include "stigmergy/mpi_job.hpp"
 #include "stigmergy/outputs.hpp"
-#include "stigmergy/staged_output.hpp"
 
 namespace stigmergy {
 
@@ -35,52 +38,9 @@ void check_options(const SweepOptions& o) {
   if (o.jobs < 1 || o.jobs > kMaxJobs)
     problems.push_back({"--jobs", "", fmt::format("{}", o.jobs), fmt::format("must be in [1, {}]", kMaxJobs)});
   if (o.out_dir.empty()) problems.push_back({"--out", "", "\"\"", "must name a directory"});
+  if (o.shard.count < 0 || (o.shard.count > 0 && (o.shard.index < 1 || o.shard.index > o.shard.count)))
+    problems.push_back({"--shard", "", fmt::format("{}/{}", o.shard.index, o.shard.count), "must be K/N with 1 <= K <= N"});
   if (!problems.empty()) throw InputError(problems);
-}
-
-// Every point's effective scenario, validated: a combination of values that no single factor's check could
-// refuse (robots that cannot fit a smaller arena, say) names the point.
-std::vector<Scenario> point_scenarios(const Experiment& e, const Design& d) {
-  std::vector<Scenario> out;
-  out.reserve(d.points.size());
-  for (const DesignPoint& p : d.points) {
-    try {
-      out.push_back(point_scenario(e, p));
-    } catch (const InputError& error) {
-      std::vector<Problem> named = error.problems();
-      std::vector<std::string> values;
-      for (std::size_t k = 0; k < p.values.size(); ++k)
-        values.push_back(fmt::format("{} = {}", e.factors[k].key, to_string(p.values[k])));
-      for (Problem& problem : named)
-        problem.allowed += fmt::format(" (design point {}: {})", p.index, fmt::join(values, ", "));
-      throw InputError(named);
-    }
-  }
-  return out;
-}
-
-// What ties a journal to its experiment: every point's values and scenario (without file names, so that the
-// same files by another path still match), the seed rule and base seed, the replicates and the cap.
-std::string fingerprint(const Experiment& e, const Design& d, const std::vector<Scenario>& scenarios) {
-  nlohmann::ordered_json j;
-  j["seed_rule"] = e.seed_rule == SeedRule::kCommon ? "common" : "reproduce";
-  j["seed"] = e.scenario.seed;
-  j["replicates"] = e.replicates;
-  j["max_minutes"] = e.scenario.measure.max_minutes;
-  auto& points = j["points"] = nlohmann::ordered_json::array();
-  for (const DesignPoint& p : d.points) {
-    nlohmann::ordered_json point;
-    for (std::size_t k = 0; k < p.values.size(); ++k) point["values"][e.factors[k].key] = to_string(p.values[k]);
-    Scenario s = scenarios[p.index];
-    nlohmann::ordered_json sj = to_json(s);
-    sj.erase("source");
-    sj.erase("name");
-    sj["network"] = to_json(s.network);  // whatever the controller, so that a network factor always counts
-    sj["network"].erase("source");
-    point["scenario"] = std::move(sj);
-    points.push_back(std::move(point));
-  }
-  return fmt::format("{:016x}", fnv1a(j.dump()));
 }
 
 // Group commit: workers hand their finished runs' lines to one journal thread, which writes and fsyncs all
@@ -150,11 +110,6 @@ class JournalPump {
 
 }  // namespace
 
-std::string experiment_fingerprint(const Experiment& e) {
-  const Design design = make_design(e);
-  return fingerprint(e, design, point_scenarios(e, design));
-}
-
 SweepOutcome sweep(const SweepOptions& o) {
   check_options(o);
   const Experiment& e = o.experiment;
@@ -164,38 +119,76 @@ SweepOutcome sweep(const SweepOptions& o) {
     if (o.on_note) o.on_note(text);
   };
 
-  const Design design = make_design(e);
-  const std::vector<Scenario> scenarios = point_scenarios(e, design);
-  const int points = static_cast<int>(design.points.size());
-  std::vector<std::vector<std::uint64_t>> seeds(points);
-  for (int p = 0; p < points; ++p)
-    for (int r = 0; r < e.replicates; ++r) seeds[p].push_back(run_seed(e, scenarios[p], r));
+  const SweepPlan plan = make_plan(e);
+  const int points = plan.points;
   outcome.points = points;
-  outcome.total_runs = points * e.replicates;
+  outcome.shard = o.shard;
+  if (o.shard.count > plan.total_runs())
+    throw InputError(Problem{"--shard", "", to_string(o.shard),
+                             fmt::format("N must be at most the sweep's {} runs ({} points x {} replicates)",
+                                         plan.total_runs(), points, e.replicates)});
+  std::vector<std::vector<bool>> done(points, std::vector<bool>(e.replicates, false));
+  outcome.total_runs = static_cast<int>(shard_tasks(plan, o.shard, done).size());
+
+  RankLink* link = nullptr;
+  if (o.mpi) {
+    link = dynamic_cast<RankLink*>(o.mpi);
+    if (!link) throw std::logic_error("SweepOptions::mpi is not a job that join_mpi_job made");
+    outcome.rank = link->rank();
+    outcome.ranks = link->size();
+  }
+  if (link && link->rank() != 0) {
+    // A worker rank: the runs rank 0 hands out, nothing written here.
+    RunnerContext ctx;
+    ctx.scenarios = &plan.scenarios;
+    ctx.seeds = &plan.seeds;
+    ctx.check_invariants = o.check_invariants;
+    ctx.stop = o.stop;
+    ctx.fingerprint = plan.fingerprint;
+    const Clock::time_point start = Clock::now();
+    const ServeOutcome served = serve_runs(*link, o.jobs, ctx);
+    outcome.complete = served.complete;
+    outcome.wall_s = seconds_since(start);
+    outcome.computed_runs = served.stats.runs_by_rank.empty() ? 0 : served.stats.runs_by_rank[0];
+    outcome.simulation_s = served.stats.simulation_s;
+    outcome.simulation_cpu_s = served.stats.simulation_cpu_s;
+    return outcome;
+  }
 
   prepare_output_dir(o.out_dir);
   const std::string journal_path = (std::filesystem::path(o.out_dir) / kSweepJournal).string();
-  const JournalHeader header{e.name, fingerprint(e, design, scenarios), points, e.replicates, e.scenario.seed,
-                             e.scenario.measure.max_minutes};
+  const JournalHeader header = journal_header(e, plan, o.shard, o.recipe);
+  const bool is_shard = o.shard.count > 0;
+  const bool resume = o.resume || is_shard;  // a job array's task that is rerun continues its shard
+  const char* resume_key = o.resume ? "--resume" : "--shard";
   SweepRuns runs(points, std::vector<SweepRun>(e.replicates));
-  std::vector<std::vector<bool>> done(points, std::vector<bool>(e.replicates, false));
   std::uint64_t keep_bytes = 0;
-  if (o.resume && std::filesystem::exists(journal_path)) {
+  if (resume && std::filesystem::exists(journal_path)) {
     JournalContents journal = read_journal(journal_path);
     if (journal.header) {
       const JournalHeader& h = *journal.header;
-      if (!(h == header))
+      if (!same_sweep(h, header)) {
+        // A whole sweep's message as it always was; a shard's says which shard each is.
+        const bool shards = is_shard || h.shards > 0;
+        auto shard_text = [](int k, int n) { return n > 0 ? fmt::format("shard {}/{}", k, n) : std::string("no shard"); };
         throw InputError(Problem{
-            "--resume", "", journal_path,
-            fmt::format("was made with another experiment, scenario, replicates, seed or cap (\"{}\": fingerprint {}, "
-                        "{} points x {} replicates, seed {}, max-minutes {}; now \"{}\": {}, {} x {}, {}, {}): run "
-                        "without --resume to start again",
-                        h.experiment, h.fingerprint, h.points, h.replicates, h.seed, h.max_minutes, header.experiment,
-                        header.fingerprint, header.points, header.replicates, header.seed, header.max_minutes)});
+            resume_key, "", journal_path,
+            fmt::format("was made with another experiment, scenario, replicates, seed or cap{} (\"{}\": fingerprint {}, "
+                        "{} points x {} replicates, seed {}, max-minutes {}; now \"{}\": {}, {} x {}, {}, {}{}){}",
+                        shards ? " or shard" : "", h.experiment, h.fingerprint, h.points, h.replicates, h.seed,
+                        h.max_minutes, header.experiment, header.fingerprint, header.points, header.replicates,
+                        header.seed, header.max_minutes,
+                        shards ? fmt::format("; {}, now {}", shard_text(h.shard, h.shards),
+                                             shard_text(header.shard, header.shards))
+                               : "",
+                        is_shard ? ": give this shard another --out, or delete the journal to start it again"
+                                 : ": run without --resume to start again")});
+      }
       int ignored = 0;
       for (SweepRun& r : journal.runs) {
         if (r.point < 0 || r.point >= points || r.replicate < 0 || r.replicate >= e.replicates ||
-            done[r.point][r.replicate] || r.seed != seeds[r.point][r.replicate] ||
+            done[r.point][r.replicate] || r.seed != plan.seeds[r.point][r.replicate] ||
+            !in_shard(plan, o.shard, r.point, r.replicate) ||
             r.clusters.size() > static_cast<std::size_t>(e.scenario.measure.max_minutes) + 1) {
           ++ignored;  // a duplicate, or not of this design: never counted twice
           continue;
@@ -205,8 +198,9 @@ SweepOutcome sweep(const SweepOptions& o) {
         ++outcome.resumed_runs;
       }
       keep_bytes = journal.valid_bytes;
-      note(fmt::format("resuming: {} of {} runs found in {}{}{}", outcome.resumed_runs, outcome.total_runs,
-                       journal_path, journal.torn_tail ? "; a torn last line was discarded" : "",
+      note(fmt::format("resuming{}: {} of {} runs found in {}{}{}", is_shard ? " shard " + to_string(o.shard) : "",
+                       outcome.resumed_runs, outcome.total_runs, journal_path,
+                       journal.torn_tail ? "; a torn last line was discarded" : "",
                        ignored ? fmt::format("; {} journalled runs ignored (duplicate or not of this design)", ignored)
                                : ""));
     } else {
@@ -218,21 +212,17 @@ SweepOutcome sweep(const SweepOptions& o) {
   JournalWriter journal(journal_path, keep_bytes);
   if (keep_bytes == 0) journal.append(journal_header_line(header));
 
-  // Replicate-major order: every prefix of the work mixes all points, so that the ETA by count is fair and an
-  // interrupted sweep has some runs of each.
-  std::vector<RunTask> tasks;
-  for (int r = 0; r < e.replicates; ++r)
-    for (int p = 0; p < points; ++p)
-      if (!done[p][r]) tasks.push_back({p, r});
+  const std::vector<RunTask> tasks = shard_tasks(plan, o.shard, done);
 
   const Clock::time_point start = Clock::now();
   JournalPump pump(journal);
   RunnerContext ctx;
-  ctx.scenarios = &scenarios;
-  ctx.seeds = &seeds;
+  ctx.scenarios = &plan.scenarios;
+  ctx.seeds = &plan.seeds;
   ctx.check_invariants = o.check_invariants;
   ctx.stop = o.stop;
   ctx.abort = &pump.failed();
+  ctx.fingerprint = plan.fingerprint;
   ctx.tick_period_s = o.progress_period_s;
   ctx.on_done = [&](SweepRun&& r) {
     std::string line = journal_run_line(r);
@@ -244,10 +234,18 @@ SweepOutcome sweep(const SweepOptions& o) {
       o.on_progress({outcome.total_runs, outcome.resumed_runs + pump.durable_lines(), outcome.resumed_runs,
                      seconds_since(start)});
   };
-  const std::unique_ptr<SweepRunner> runner = thread_runner(o.jobs);
+  const std::unique_ptr<SweepRunner> runner = link ? rank_runner(*link, o.jobs) : thread_runner(o.jobs);
   RunnerStats stats;
   try {
     stats = runner->run(tasks, ctx);
+  } catch (const RankLost& lost) {
+    try {
+      pump.close();
+    } catch (...) {
+    }
+    throw RankLost(fmt::format("{}; {} of {} runs are kept in {}: the same command with --resume finishes the sweep",
+                               lost.what(), outcome.resumed_runs + pump.durable_lines(), outcome.total_runs,
+                               journal_path));
   } catch (...) {
     try {
       pump.close();  // keep what finished; a journal failure of its own is secondary to the runner's
@@ -260,48 +258,20 @@ SweepOutcome sweep(const SweepOptions& o) {
   outcome.simulation_s = stats.simulation_s;
   outcome.simulation_cpu_s = stats.simulation_cpu_s;
   outcome.computed_runs = pump.durable_lines();
+  outcome.runs_by_rank = stats.runs_by_rank;
+  outcome.stopped_by = stats.stopped_by;
+  if (link) outcome.jobs = stats.workers;
   if (o.on_progress)
     o.on_progress({outcome.total_runs, outcome.resumed_runs + outcome.computed_runs, outcome.resumed_runs,
                    outcome.wall_s});
   outcome.complete = outcome.resumed_runs + outcome.computed_runs == outcome.total_runs;
   if (!outcome.complete) return outcome;
 
+  if (!outcome.complete || is_shard) return outcome;  // a shard's files are merge's to write
+
   // All result files (and the figures, through on_files) are staged and moved into place together: a full
   // disk part way leaves the directory as it was, with the journal whole, for --resume.
-  StagedOutput staged(o.out_dir);
-  const std::filesystem::path dir(staged.dir());
-  auto write = [&](const char* name, const std::string& text) { write_file_atomic((dir / name).string(), text); };
-  if (e.report == ReportKind::kReproduce) {
-    std::vector<int> all(points);
-    for (int p = 0; p < points; ++p) all[p] = p;
-    const ReproduceFiles files = make_reproduce_files(e.scenario, e.replicates, reproduce_settings(e, design, runs, all));
-    write("runs.csv", files.runs_csv);
-    write("curves.csv", files.curves_csv);
-    write("summary.csv", files.summary_csv);
-    write("comparisons.csv", files.comparisons_csv);
-    write("summary.json", files.summary_json);
-    write("claims.md", files.claims_md);
-    write("sample_runs.csv", files.sample_runs_csv);
-  } else {
-    const SweepFiles files = make_sweep_files(e, design, runs);
-    write("design.csv", files.design_csv);
-    write("runs.csv", files.runs_csv);
-    write("points.csv", files.points_csv);
-    if (!files.effects_csv.empty()) write("effects.csv", files.effects_csv);
-    if (!files.response_csv.empty()) write("response.csv", files.response_csv);
-    if (!files.claims_csv.empty()) write("claims.csv", files.claims_csv);
-  }
-  if (o.on_files) {
-    // The journal linked in, so that what on_files draws can read every run.
-    namespace fs = std::filesystem;
-    const fs::path link = dir / kSweepJournal;
-    std::error_code ec;
-    fs::create_hard_link(journal_path, link, ec);
-    if (ec) fs::copy_file(journal_path, link, ec);
-    o.on_files(staged.dir());
-    fs::remove(link, ec);
-  }
-  staged.commit();
+  write_result_files(e, plan, runs, o.out_dir, ResultJournal{journal_path}, o.on_files);
   return outcome;
 }
 

@@ -47,8 +47,20 @@ JournalHeader parse_header(const nlohmann::json& j) {
   if (j.contains("stigmergy_reproduce_journal"))
     throw std::runtime_error("a journal of an older stigmergy, before the sweep engine");
   if (j.at(kJournalTag).get<int>() != kJournalVersion) throw std::runtime_error("another journal version");
-  return {j.at("experiment").get<std::string>(), j.at("fingerprint").get<std::string>(), j.at("points").get<int>(),
-          j.at("replicates").get<int>(),       j.at("seed").get<std::uint64_t>(),       j.at("max_minutes").get<int>()};
+  JournalHeader h;
+  h.experiment = j.at("experiment").get<std::string>();
+  h.fingerprint = j.at("fingerprint").get<std::string>();
+  h.points = j.at("points").get<int>();
+  h.replicates = j.at("replicates").get<int>();
+  h.seed = j.at("seed").get<std::uint64_t>();
+  h.max_minutes = j.at("max_minutes").get<int>();
+  if (j.contains("shard")) {
+    h.shard = j.at("shard").get<int>();
+    h.shards = j.at("shards").get<int>();
+    if (h.shards < 1 || h.shard < 1 || h.shard > h.shards) throw std::runtime_error("a shard K/N with K outside [1, N]");
+    if (j.contains("recipe")) h.recipe = j.at("recipe").dump();
+  }
+  return h;
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -66,7 +78,18 @@ std::string journal_header_line(const JournalHeader& h) {
   j["replicates"] = h.replicates;
   j["seed"] = h.seed;
   j["max_minutes"] = h.max_minutes;
+  if (h.shards > 0) {
+    j["shard"] = h.shard;
+    j["shards"] = h.shards;
+    if (!h.recipe.empty()) j["recipe"] = nlohmann::ordered_json::parse(h.recipe);
+  }
   return j.dump() + "\n";
+}
+
+bool same_sweep(const JournalHeader& a, const JournalHeader& b) {
+  return a.experiment == b.experiment && a.fingerprint == b.fingerprint && a.points == b.points &&
+         a.replicates == b.replicates && a.seed == b.seed && a.max_minutes == b.max_minutes && a.shard == b.shard &&
+         a.shards == b.shards;
 }
 
 std::string journal_run_line(const SweepRun& r) {
@@ -87,6 +110,8 @@ std::string journal_run_line(const SweepRun& r) {
   j["largest"] = r.largest;
   return j.dump() + "\n";
 }
+
+SweepRun parse_journal_run_line(const std::string& line) { return parse_run(nlohmann::json::parse(line)); }
 
 JournalContents read_journal(const std::string& path) {
   std::error_code ec;

@@ -35,11 +35,23 @@ struct JournalHeader {
   int replicates = 0;
   std::uint64_t seed = 0;
   int max_minutes = 0;
-  bool operator==(const JournalHeader&) const = default;
+  // A shard's journal (sweep --shard K/N): K and N; 0 and 0 for a whole sweep, whose header line then has
+  // neither key (as before shards existed, so that older journals still resume).
+  int shard = 0;
+  int shards = 0;
+  // A shard's: how to rebuild the experiment (JSON text, the command line's business), so that `stigmergy
+  // merge DIR...` needs nothing but the shards' directories. Not part of the sweep's identity (same_sweep).
+  std::string recipe;
 };
+
+// The same sweep (or the same shard of it): every field but the recipe.
+bool same_sweep(const JournalHeader& a, const JournalHeader& b);
 
 std::string journal_header_line(const JournalHeader& header);
 std::string journal_run_line(const SweepRun& run);
+// The run of one journal line (as journal_run_line writes it, its newline optional); throws std::exception
+// when it is not one. What an MPI rank sends back to rank 0 for its journal.
+SweepRun parse_journal_run_line(const std::string& line);
 
 struct JournalContents {
   std::optional<JournalHeader> header;  // empty: no complete header line (a fresh start)

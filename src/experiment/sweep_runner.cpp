@@ -34,69 +34,10 @@ class ThreadRunner final : public SweepRunner {
   explicit ThreadRunner(int jobs) : jobs_(jobs) {}
 
   RunnerStats run(const std::vector<RunTask>& tasks, const RunnerContext& ctx) override {
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    std::mutex mutex;  // guards error, stats, active and the condition variable
-    std::condition_variable changed;
-    std::exception_ptr error;
-    RunnerStats stats;
-    int active = 0;
-    auto stopping = [&] {
-      return failed.load() || (ctx.stop && ctx.stop->load()) || (ctx.abort && ctx.abort->load());
-    };
-
-    auto worker = [&] {
-      double simulation_s = 0.0, simulation_cpu_s = 0.0;
-      try {
-        for (;;) {
-          if (stopping()) break;
-          const std::size_t k = next.fetch_add(1);
-          if (k >= tasks.size()) break;
-          const RunTask t = tasks[k];
-          const Clock::time_point start = Clock::now();
-          const double cpu_start = thread_cpu_s();
-          SweepRun r;
-          const bool done = execute_run((*ctx.scenarios)[t.point], (*ctx.seeds)[t.point][t.replicate], t.point,
-                                        t.replicate, ctx.check_invariants, stopping, r);
-          simulation_s += seconds_since(start);
-          simulation_cpu_s += thread_cpu_s() - cpu_start;
-          if (!done) break;
-          ctx.on_done(std::move(r));
-          changed.notify_all();
-        }
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        failed.store(true);
-      }
-      const std::lock_guard<std::mutex> lock(mutex);
-      stats.simulation_s += simulation_s;
-      stats.simulation_cpu_s += simulation_cpu_s;
-      --active;
-      changed.notify_all();
-    };
-
-    const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs_), tasks.size()));
+    TaskPool pool(tasks);
+    const int threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs_), tasks.size()));
+    RunnerStats stats = run_threads(threads, pool, ctx);
     stats.workers = jobs_;
-    std::vector<std::thread> threads;
-    {
-      const std::lock_guard<std::mutex> lock(mutex);
-      active = jobs;
-    }
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    if (ctx.tick) ctx.tick();
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      const auto period = std::chrono::duration<double>(ctx.tick_period_s);
-      while (active > 0) {
-        changed.wait_for(lock, period);
-        lock.unlock();
-        if (ctx.tick) ctx.tick();
-        lock.lock();
-      }
-    }
-    for (std::thread& t : threads) t.join();
-    if (error) std::rethrow_exception(error);
     return stats;
   }
 
@@ -105,6 +46,72 @@ class ThreadRunner final : public SweepRunner {
 };
 
 }  // namespace
+
+RunnerStats run_threads(int threads, TaskSource& source, const RunnerContext& ctx) {
+  std::atomic<bool> failed{false};
+  std::mutex mutex;  // guards error, stats, active and the condition variable
+  std::condition_variable changed;
+  std::exception_ptr error;
+  RunnerStats stats;
+  stats.workers = threads;
+  stats.runs_by_rank = {0};
+  int active = 0;
+  auto stopping = [&] { return failed.load() || (ctx.stop && ctx.stop->load()) || (ctx.abort && ctx.abort->load()); };
+
+  auto worker = [&] {
+    double simulation_s = 0.0, simulation_cpu_s = 0.0;
+    int finished = 0;
+    try {
+      for (;;) {
+        if (stopping()) break;
+        const std::optional<RunTask> t = source.take();
+        if (!t) break;
+        const Clock::time_point start = Clock::now();
+        const double cpu_start = thread_cpu_s();
+        SweepRun r;
+        const bool done = execute_run((*ctx.scenarios)[t->point], (*ctx.seeds)[t->point][t->replicate], t->point,
+                                      t->replicate, ctx.check_invariants, stopping, r);
+        simulation_s += seconds_since(start);
+        simulation_cpu_s += thread_cpu_s() - cpu_start;
+        if (!done) break;
+        ctx.on_done(std::move(r));
+        ++finished;
+        changed.notify_all();
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed.store(true);
+    }
+    const std::lock_guard<std::mutex> lock(mutex);
+    stats.simulation_s += simulation_s;
+    stats.simulation_cpu_s += simulation_cpu_s;
+    stats.runs_by_rank[0] += finished;
+    --active;
+    changed.notify_all();
+  };
+
+  std::vector<std::thread> pool;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    active = threads;
+  }
+  for (int j = 0; j < threads; ++j) pool.emplace_back(worker);
+  if (ctx.tick) ctx.tick();
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    const auto period = std::chrono::duration<double>(ctx.tick_period_s);
+    while (active > 0) {
+      changed.wait_for(lock, period);
+      lock.unlock();
+      if (ctx.tick) ctx.tick();
+      lock.lock();
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return stats;
+}
 
 std::unique_ptr<SweepRunner> thread_runner(int jobs) { return std::make_unique<ThreadRunner>(jobs); }
 

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "experiment/sweep_journal.hpp"
@@ -30,6 +32,8 @@ struct RunnerContext {
   std::function<void(SweepRun&&)> on_done;
   // Called now and then from the thread that called run(), for the progress line.
   std::function<void()> tick;
+  // Rank 0 of an MPI job: what the other ranks must have computed too (the experiment's fingerprint).
+  std::string fingerprint;
   double tick_period_s = 0.25;
 };
 
@@ -37,6 +41,8 @@ struct RunnerStats {
   double simulation_s = 0.0;      // wall time inside run_experiment, summed over workers
   double simulation_cpu_s = 0.0;  // the same in CPU time
   int workers = 1;
+  std::vector<int> runs_by_rank;  // the runs finished by each rank (one entry without MPI)
+  std::string stopped_by;         // MPI: the rank whose stop signal stopped the job, if one did
 };
 
 class SweepRunner {
@@ -45,6 +51,36 @@ class SweepRunner {
   // Runs `tasks` (until done, stopped, or a failure, which it rethrows in the calling thread).
   virtual RunnerStats run(const std::vector<RunTask>& tasks, const RunnerContext& context) = 0;
 };
+
+// Where worker threads take their next run from.
+class TaskSource {
+ public:
+  virtual ~TaskSource() = default;
+  // The next run, or nothing when there is none left for this thread (it then ends). May block.
+  virtual std::optional<RunTask> take() = 0;
+};
+
+// A fixed list taken in order, thread-safe.
+class TaskPool final : public TaskSource {
+ public:
+  explicit TaskPool(std::vector<RunTask> tasks) : tasks_(std::move(tasks)) {}
+  std::optional<RunTask> take() override {
+    const std::size_t k = next_.fetch_add(1);
+    if (k >= tasks_.size()) return std::nullopt;
+    return tasks_[k];
+  }
+  std::size_t size() const { return tasks_.size(); }
+  std::size_t left() const { return tasks_.size() - std::min(tasks_.size(), next_.load()); }
+
+ private:
+  std::vector<RunTask> tasks_;
+  std::atomic<std::size_t> next_{0};
+};
+
+// `threads` worker threads, each taking the next run from `source` as it finishes the last, until the source
+// has none or a stop; ticks on the calling thread. Rethrows a worker's failure. RunnerStats::runs_by_rank
+// holds one count, of the runs these threads finished.
+RunnerStats run_threads(int threads, TaskSource& source, const RunnerContext& context);
 
 // `jobs` worker threads taking the next task as they finish the last.
 std::unique_ptr<SweepRunner> thread_runner(int jobs);

@@ -1,0 +1,27 @@
+// The runner of an MPI job. Rank 0 hands the runs out one at a time to whichever rank asks (a rank asks once for
+// each of its idle worker threads, and again with each run it returns), so that fast and slow runs balance and
+// no rank idles while runs are left; its own threads take from the same list. Rank 0 alone journals the runs
+// and writes the files. A run's seed is the plan's, whoever runs it: the files are those of one machine.
+#pragma once
+
+#include <memory>
+
+#include "experiment/rank_link.hpp"
+#include "experiment/sweep_runner.hpp"
+
+namespace stigmergy {
+
+// Rank 0's runner: `jobs` threads of its own beside the other ranks'. Throws RankLost naming the rank and its
+// runs when a rank is lost, InputError when a rank made another experiment.
+std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs);
+
+struct ServeOutcome {
+  bool complete = false;  // rank 0 said the sweep is complete (rather than stopped)
+  RunnerStats stats;
+};
+
+// Any other rank: runs on `jobs` threads what rank 0 hands out, until rank 0 says stop. `context.fingerprint`
+// is this rank's plan's, which rank 0 checks against its own. Throws RankLost when rank 0 is lost.
+ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& context);
+
+}  // namespace stigmergy

@@ -1,0 +1,52 @@
+#include "experiment/sweep_results.hpp"
+
+#include <filesystem>
+
+#include "stigmergy/outputs.hpp"
+#include "stigmergy/staged_output.hpp"
+
+namespace stigmergy {
+
+void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepRuns& runs, const std::string& out_dir,
+                        const ResultJournal& journal, const std::function<void(const std::string&)>& on_files) {
+  namespace fs = std::filesystem;
+  StagedOutput staged(out_dir);
+  const fs::path dir(staged.dir());
+  auto write = [&](const char* name, const std::string& text) { write_file_atomic((dir / name).string(), text); };
+  if (e.report == ReportKind::kReproduce) {
+    std::vector<int> all(plan.points);
+    for (int p = 0; p < plan.points; ++p) all[p] = p;
+    const ReproduceFiles files =
+        make_reproduce_files(e.scenario, e.replicates, reproduce_settings(e, plan.design, runs, all));
+    write("runs.csv", files.runs_csv);
+    write("curves.csv", files.curves_csv);
+    write("summary.csv", files.summary_csv);
+    write("comparisons.csv", files.comparisons_csv);
+    write("summary.json", files.summary_json);
+    write("claims.md", files.claims_md);
+    write("sample_runs.csv", files.sample_runs_csv);
+  } else {
+    const SweepFiles files = make_sweep_files(e, plan.design, runs);
+    write("design.csv", files.design_csv);
+    write("runs.csv", files.runs_csv);
+    write("points.csv", files.points_csv);
+    if (!files.effects_csv.empty()) write("effects.csv", files.effects_csv);
+    if (!files.response_csv.empty()) write("response.csv", files.response_csv);
+    if (!files.claims_csv.empty()) write("claims.csv", files.claims_csv);
+  }
+  const fs::path link = dir / kSweepJournal;
+  if (journal.text) {
+    write(kSweepJournal, *journal.text);  // moved into place with the files
+    if (on_files) on_files(staged.dir());
+  } else if (on_files) {
+    // The journal linked in, so that what on_files draws can read every run.
+    std::error_code ec;
+    fs::create_hard_link(journal.path, link, ec);
+    if (ec) fs::copy_file(journal.path, link, ec);
+    on_files(staged.dir());
+    fs::remove(link, ec);
+  }
+  staged.commit();
+}
+
+}  // namespace stigmergy

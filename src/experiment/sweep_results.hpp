@@ -1,0 +1,25 @@
+// The result files of a sweep, from the complete set of its runs alone: what sweep() writes once its last run
+// is journalled and what merge writes from the shards, the same code so that the files are the same bytes.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "experiment/sweep_plan.hpp"
+#include "experiment/sweep_report.hpp"
+
+namespace stigmergy {
+
+struct ResultJournal {
+  // The sweep's journal, linked into the staging directory while on_files draws (it reads every run), then
+  // left where it is; or, when `text` is set, a journal written into out_dir with the files (merge's).
+  std::string path;
+  const std::string* text = nullptr;
+};
+
+// Stages the result files of `runs` (every run done) in out_dir, lets on_files add its figures, and moves
+// everything into place together: a failure part way leaves out_dir as it was.
+void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepRuns& runs, const std::string& out_dir,
+                        const ResultJournal& journal, const std::function<void(const std::string&)>& on_files);
+
+}  // namespace stigmergy
