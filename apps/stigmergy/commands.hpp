@@ -26,6 +26,8 @@ Action add_merge_command(CLI::App& app);
 // The MPI job this process is a rank of, for sweep and reproduce under mpirun or srun (main.cpp joins it
 // before the command runs); null otherwise.
 MpiJob* current_mpi_job();
+// argv: the command line as typed, handed on to stigmergy-view.
+Action add_view_command(CLI::App& app, int argc, char** argv);
 
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.
 struct ScenarioOptions {

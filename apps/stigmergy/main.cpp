@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   const cli::Action plot = cli::add_plot_command(app);
   const cli::Action sweep = cli::add_sweep_command(app);
   const cli::Action merge = cli::add_merge_command(app);
+  const cli::Action view = cli::add_view_command(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("plot")) return plot();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("merge")) return merge();
+    if (app.got_subcommand("view")) return view();
     return 2;
   } catch (const InputError& e) {
     std::vector<std::string> lines;
