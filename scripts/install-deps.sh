@@ -10,6 +10,7 @@ packages=(
   libcairo2-dev fonts-dejavu-core gnuplot-nox chromium
   clang libclang-rt-dev
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()
