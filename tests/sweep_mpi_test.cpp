@@ -156,9 +156,9 @@ int pid_of_rank(int rank, const std::string& tag) {
 
 TEST_F(SweepMpi, AKilledWorkerRankStopsTheJobNamingItAndResumeFinishes) {
 #ifdef STIGMERGY_MPIEXEC
-  // Runs of 90 minutes (a tenth of a second or so each), so that rank 2 is killed with runs left.
+  // Runs of 45 minutes (some 50 ms each), so that rank 2 is killed with runs left.
   std::string longer = kGrid;
-  longer.replace(longer.find("max_minutes = 12"), 16, "max_minutes = 90");
+  longer.replace(longer.find("max_minutes = 12"), 16, "max_minutes = 45");
   write_file(file_, longer);
   const CliResult one = stigmergy::testing::run_cli(sweep_args("jobs1"), scratch_);
   ASSERT_EQ(one.status, 0) << one.err;

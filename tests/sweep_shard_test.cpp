@@ -90,9 +90,9 @@ TEST_F(SweepShard, ThreeShardsMergedGiveTheFilesOfTheWholeSweepInAnyOrder) {
 }
 
 TEST_F(SweepShard, AShardKilledPartWayAndRerunResumesAndNeverRepeatsARun) {
-  // Runs of 90 minutes (a tenth of a second or so each), so that the shard is killed with runs left.
+  // Runs of 45 minutes (some 50 ms each), so that the shard is killed with runs left.
   std::string longer = kGrid;
-  longer.replace(longer.find("max_minutes = 12"), 16, "max_minutes = 90");
+  longer.replace(longer.find("max_minutes = 12"), 16, "max_minutes = 45");
   write_file(file_, longer);
   whole("whole");
   ASSERT_EQ(shard("1/3", "s1").status, 0);
