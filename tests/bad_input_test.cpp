@@ -528,6 +528,13 @@ const std::vector<BadInput>& cases() {
       {"SweepZeroJobs", "", {SWEEP, "--jobs", "0"}, {"--jobs = 0: must be in [1, 1024]"}, Setup::kExperiment},
       // plot.
       {"PlotMissingDirectory", nullptr, {"plot", "{dir}/none"}, {"DIR = {dir}/none: no such directory"}},
+      // Shards and merge (tests/sweep_shard_test.cpp has the refused shard sets).
+      {"ShardBeyondItsCount", nullptr, {"reproduce", "--shard", "4/3", "--out", "{dir}/res"},
+       {"--shard = 4/3: K must be in [1, N] = [1, 3]"}},
+      {"ShardNotAFraction", nullptr, {"reproduce", "--shard", "2", "--out", "{dir}/res"},
+       {"--shard = 2: must be K/N, shard K of N (e.g. 2/8)"}},
+      {"MergeNotAShard", nullptr, {"merge", "{dir}", "--out", "{dir}/merged"},
+       {"{dir}: holds no journal (.journal.jsonl): not a shard of a sweep"}},
       {"PlotNotAnOutputDirectory",
        nullptr,
        {"plot", "{dir}"},
