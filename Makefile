@@ -46,7 +46,7 @@ sanitize:
 
 # ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
 # 2 and 8 workers, killed and resumed (reproduce and sweep).
-TSAN_TESTS := ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay
+TSAN_TESTS := RankRunner|ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay
 tsan:
 	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R '$(TSAN_TESTS)'"
 

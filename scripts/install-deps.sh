@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-dev
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()
