@@ -465,6 +465,12 @@ const std::vector<BadInput>& cases() {
        {"{file}: factor[1] = controller: a Morris design screens numeric ranges: give range = { from, to }, or cross = "
         "true to repeat the screening at each value (line 5)"},
        Setup::kExperiment},
+      {"ExperimentCrossInAGrid",
+       "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\"]\ncross = true\n",
+       {SWEEP},
+       {"{file}: factor[1].cross = true: only for design = \"morris\" or \"one-at-a-time\" (a grid crosses every "
+        "factor) (line 4)"},
+       Setup::kExperiment},
       {"ExperimentMorrisWithoutItsTable",
        "design = \"morris\"\n[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09 }\n",
        {SWEEP},

@@ -71,6 +71,26 @@ TEST(SweepDesign, OneAtATimeVariesEachFactorWithTheOthersAtTheScenariosValue) {
   EXPECT_EQ(d.points[4].varied, 1);
 }
 
+TEST(SweepDesign, ACrossedFactorRepeatsTheOneAtATimeDesignAtEachOfItsValues) {
+  const Experiment e = parse(
+      "design = \"one-at-a-time\"\n"
+      "[[factor]]\nkey = \"controller\"\nvalues = [\"immune\", \"rules\"]\ncross = true\n"
+      "[[factor]]\nkey = \"robots.count\"\nvalues = [1, 2, 4]\n");
+  const Design d = make_design(e);
+  // Per controller: its base point (the scenario's 2 robots), then robots 1 and 4; the controller never varies
+  // alone.
+  ASSERT_EQ(d.points.size(), 6u);
+  EXPECT_EQ(show(d.points[0]), "immune 2");
+  EXPECT_EQ(d.points[0].varied, -1);
+  EXPECT_EQ(show(d.points[1]), "immune 1");
+  EXPECT_EQ(show(d.points[2]), "immune 4");
+  EXPECT_EQ(d.points[2].varied, 1);
+  EXPECT_EQ(show(d.points[3]), "rules 2");
+  EXPECT_EQ(d.points[3].varied, -1);
+  EXPECT_EQ(show(d.points[4]), "rules 1");
+  EXPECT_EQ(show(d.points[5]), "rules 4");
+}
+
 constexpr const char* kMorris =
     "design = \"morris\"\nseed = 7\n[morris]\ntrajectories = 6\nlevels = 4\n"
     "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"immune\"]\ncross = true\n"

@@ -60,18 +60,32 @@ Design make_design(const Experiment& e) {
     }
     case DesignKind::kOneAtATime: {
       // The base point, then each factor across its values with the others at the scenario's; a value equal to
-      // the scenario's own is the base point, run once.
-      DesignPoint base;
-      for (const Factor& f : e.factors) base.values.push_back(scenario_value(e.scenario, f.key));
-      add(base);
+      // the scenario's own is the base point, run once. A crossed factor (cross = true, e.g. the controller) is
+      // not varied alone: the whole one-at-a-time design repeats at each of its values, as Morris's strata do.
+      std::vector<const Factor*> crossed;
+      std::vector<int> crossed_index;
       for (int k = 0; k < n; ++k)
-        for (const KeyValue& v : e.factors[k].values) {
-          if (same_value(v, base.values[k])) continue;
-          DesignPoint p = base;
-          p.values[k] = v;
-          p.varied = k;
-          add(std::move(p));
+        if (e.factors[k].cross) {
+          crossed.push_back(&e.factors[k]);
+          crossed_index.push_back(k);
         }
+      for (const std::vector<int>& stratum : combinations(crossed)) {
+        DesignPoint base;
+        for (const Factor& f : e.factors) base.values.push_back(scenario_value(e.scenario, f.key));
+        for (std::size_t c = 0; c < crossed.size(); ++c)
+          base.values[crossed_index[c]] = crossed[c]->values[stratum[c]];
+        add(base);
+        for (int k = 0; k < n; ++k) {
+          if (e.factors[k].cross) continue;
+          for (const KeyValue& v : e.factors[k].values) {
+            if (same_value(v, base.values[k])) continue;
+            DesignPoint p = base;
+            p.values[k] = v;
+            p.varied = k;
+            add(std::move(p));
+          }
+        }
+      }
       break;
     }
     case DesignKind::kMorris: {

@@ -206,8 +206,9 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
                                                   line_of(*t->get("key")));
     if (!keys.insert(f.key).second)
       problems.add(fkey + ".key", fmt::format("\"{}\"", f.key), "is already a factor" + line_of(*t->get("key")));
-    if (f.cross && e.design != DesignKind::kMorris)
-      problems.add(fkey + ".cross", "true", "only for design = \"morris\"" + line_of(*t->get("cross")));
+    if (f.cross && e.design == DesignKind::kGrid)
+      problems.add(fkey + ".cross", "true", "only for design = \"morris\" or \"one-at-a-time\" (a grid crosses every "
+                                            "factor)" + line_of(*t->get("cross")));
     if (values && range)
       problems.add(fkey, "values and range", "give one of them" + line_of(*t));
     else if (!values && !range)
@@ -285,7 +286,12 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
   if (e.design == DesignKind::kGrid) {
     for (const Factor& f : e.factors) points = std::min(points * static_cast<long long>(f.values.size()), kMaxRuns + 1);
   } else if (e.design == DesignKind::kOneAtATime) {
-    for (const Factor& f : e.factors) points += static_cast<long long>(f.values.size());
+    long long strata = 1;
+    for (const Factor& f : e.factors) {
+      if (f.cross) strata *= static_cast<long long>(f.values.size());
+      else points += static_cast<long long>(f.values.size());
+    }
+    points = std::min(points * strata, kMaxRuns + 1);
   } else {
     long long screened = 0, strata = 1;
     for (const Factor& f : e.factors) {
