@@ -63,6 +63,8 @@ class SweepMpi : public stigmergy::testing::CliTest {
     std::string prefix;
 #ifdef STIGMERGY_MPIEXEC
     for (const std::string& w : mpirun(ranks)) prefix += "'" + w + "' ";
+#else
+    (void)ranks;  // without MPI every test skips in SetUp
 #endif
     return stigmergy::testing::run_cli(args, scratch_, prefix);
   }
