@@ -39,10 +39,11 @@ bench: build
 	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	./$(BUILD_DIR)/stigmergy bench --controller random --robots 2
 
-# Without the slow behaviour runs and the report's browser tests (their cost is the browser, not our code);
-# the sanitize preset leaves out the window (stigmergy-view), whose model is still tested.
+# Without the slow behaviour runs, the report's browser tests (their cost is the browser, not our code) and
+# the tests `make tsan` runs under ThreadSanitizer (many workers, kills and resumes: the slowest under ASan,
+# 320 s of the suite's 640); the sanitize preset leaves out the window, whose model is still tested.
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser'"
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|$(TSAN_TESTS)'"
 
 # ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
 # 2 and 8 workers, killed and resumed (reproduce and sweep).
