@@ -15,7 +15,9 @@ option(STIGMERGY_TSAN "Build with ThreadSanitizer (for the parallel reproduce ru
 option(STIGMERGY_BUILD_TESTS "Build the test suite" ON)
 option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STIGMERGY_MPI "Build the MPI plugin for sweeps across MPI ranks, when Open MPI is installed" ON)
 option(STIGMERGY_BUILD_VIEW "Build stigmergy-view, the window of `stigmergy view` (GLFW, OpenGL 3, Dear ImGui)" ON)
+option(STIGMERGY_BUILD_PYTHON "Build the Python module (python/: pybind11-dev, python3-dev, python3-numpy)" ON)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -66,6 +68,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIGMERGY_SANITIZE AND NOT STIGME
 endif()
 
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# src/mpi/ is the MPI plugin, built apart below: the core library never includes mpi.h (STYLE.md).
+list(FILTER STIGMERGY_SOURCES EXCLUDE REGEX "/src/mpi/")
 # The experiment `stigmergy reproduce` runs, compiled in from its file so that the two never differ.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/experiments/paper.toml PAPER_EXPERIMENT_TOML)
 configure_file(src/experiment/paper_experiment.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_experiment.cpp @ONLY)
@@ -76,6 +80,46 @@ target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_js
   PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# dlopen of the MPI plugin (in libc since glibc 2.34; named for older ones).
+target_link_libraries(stigmergy_core PRIVATE ${CMAKE_DL_LIBS})
+
+# The MPI plugin, stigmergy_mpi.so beside the binary: the one file that includes mpi.h and links libmpi. The
+# binary loads it with dlopen only when an MPI launcher started it (src/experiment/mpi_job.cpp), so that run,
+# bench, the tests and a sweep on one machine never load MPI. Without an MPI library the binary is built all
+# the same and says so under mpirun.
+# FindMPI's C component wants the C language; the plugin itself is C++ calling MPI's C interface.
+# The sanitizer and fuzz presets leave it out (STIGMERGY_MPI=OFF): Open MPI's own leaks and threads are not
+# ours to check, and its tests start real mpirun jobs, which the CI's main build runs once.
+if(STIGMERGY_MPI)
+  enable_language(C)
+  find_package(MPI COMPONENTS C)
+endif()
+if(STIGMERGY_MPI AND MPI_C_FOUND)
+  add_library(stigmergy_mpi MODULE src/mpi/mpi_plugin.cpp)
+  target_include_directories(stigmergy_mpi PRIVATE src)
+  target_link_libraries(stigmergy_mpi PRIVATE stigmergy_flags MPI::MPI_C)
+  set_target_properties(stigmergy_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+    CXX_VISIBILITY_PRESET hidden)
+  find_program(STIGMERGY_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+elseif(STIGMERGY_MPI)
+  message(STATUS "No MPI (install libopenmpi-dev): stigmergy is built without its MPI plugin")
+endif()
+
+# The Python module (python/) links the engine into a shared object: the engine is then position
+# independent. With link-time optimisation the command line's code is generated as before (the linker knows
+# it is an executable); -fno-semantic-interposition keeps non-LTO builds from paying for PIC either.
+if(STIGMERGY_BUILD_PYTHON)
+  # Debian's interpreter by default: its numpy and pandas are apt's (python3-numpy, python3-pandas), while
+  # a python3 found first on PATH (pyenv, a virtualenv) may have neither. -DPython_EXECUTABLE=... chooses.
+  if(NOT DEFINED CACHE{Python_EXECUTABLE} AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  set_target_properties(stigmergy_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(stigmergy_core PRIVATE -fno-semantic-interposition)
+endif()
 
 file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
 # apps/view/options.cpp: `stigmergy view` parses the viewer's options itself (no GL in it), then execs
@@ -83,6 +127,9 @@ file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
 add_executable(stigmergy ${STIGMERGY_APP_SOURCES} apps/view/options.cpp)
 target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
 set_target_properties(stigmergy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(TARGET stigmergy_mpi)
+  add_dependencies(stigmergy stigmergy_mpi)  # built with the binary, so that mpirun finds it beside it
+endif()
 
 # The viewer's model (the live run, the replay record, the script, what to draw): no GL, so that the tests
 # link it and run without a display.
@@ -113,6 +160,10 @@ if(STIGMERGY_BUILD_TESTS)
   target_include_directories(stigmergy_tests PRIVATE src tests)
   target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main)
   target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
+  if(TARGET stigmergy_mpi AND STIGMERGY_MPIEXEC)
+    # The MPI tests start the binary under mpirun; without MPI they are skipped, saying why.
+    target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_MPIEXEC="${STIGMERGY_MPIEXEC}")
+  endif()
   add_dependencies(stigmergy_tests stigmergy)
   if(STIGMERGY_BUILD_VIEW)
     # The viewer's tests run it under Xvfb with Mesa's software OpenGL (tests/view_test.cpp).
@@ -142,6 +193,10 @@ if(STIGMERGY_BUILD_BENCH)
     target_include_directories(stigmergy_bench PRIVATE src)
     target_link_libraries(stigmergy_bench PRIVATE stigmergy_core benchmark::benchmark)
   endif()
+endif()
+
+if(STIGMERGY_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(STIGMERGY_FUZZ)

@@ -39,12 +39,17 @@ bench: build
 	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	./$(BUILD_DIR)/stigmergy bench --controller random --robots 2
 
+# Without the slow behaviour runs, the report's browser tests (their cost is the browser, not our code) and
+# the tests `make tsan` runs under ThreadSanitizer (many workers, kills and resumes: the slowest under ASan,
+# 320 s of the suite's 640); the sanitize preset leaves out the window, whose model is still tested.
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|SwarmCli|TwoThousand'"
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)'"
 
-# ThreadSanitizer on the tests of the parallel sweep runner: reproduce and sweep, in process and through the binary.
+# ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
+# 2 and 8 workers, killed and resumed (reproduce and sweep).
+TSAN_TESTS := RankRunner|ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay|StepThreads|SwarmCli
 tsan:
-	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R 'Reproduce|SweepCli|StepThreads|SwarmCli'"
+	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R '$(TSAN_TESTS)'"
 
 clean:
 	rm -rf build build-debug build-sanitize build-tsan build-fuzz

@@ -10,6 +10,8 @@ packages=(
   libcairo2-dev fonts-dejavu-core gnuplot-nox chromium
   clang libclang-rt-dev
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -20,10 +20,17 @@ constexpr double kContactRounding_m = 1e-9;
 
 // A stage over the robots, spread over the threads: f(chunk, begin, end) for each chunk, at most one per
 // thread, none smaller than min_per_chunk (below that the calling thread is quicker alone).
+// A stage with one chunk runs here, inlined: at the paper's two robots a call through the team costs more
+// than the stage.
 template <class F>
 void for_robots(StepThreads& threads, const World& w, int min_per_chunk, F&& f) {
   using Fn = std::remove_reference_t<F>;
-  threads.run(static_cast<int>(w.robots.size()), min_per_chunk,
+  const int count = static_cast<int>(w.robots.size());
+  if (threads.size() == 1 || count < 2 * min_per_chunk) {
+    f(0, 0, count);
+    return;
+  }
+  threads.run(count, min_per_chunk,
               [](void* context, int chunk, int begin, int end) { (*static_cast<Fn*>(context))(chunk, begin, end); },
               &f);
 }
@@ -36,13 +43,21 @@ constexpr int kMinRobotsPerChunk = 256;
 // Sense and decide, at decisions only (every decision_period_s). While Rule 2's back-up runs, the robot is
 // in an open-loop manoeuvre and its controller is not consulted. Every robot senses the world as the stage
 // found it (a decision changes only its own robot's command and its controller), so all run in parallel.
+// Every robot has sensed before any decides: a batched controller (Python's decide_batch) reads all the
+// deciding robots' readings at the first decision of the step.
 void sense_and_decide(const Scenario& s, World& w, StepThreads& threads) {
+  for_robots(threads, w, kMinDecisionsPerChunk, [&](int, int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      if (w.robots[i].backup_steps_left > 0) continue;
+      RobotControl& c = w.controls[i];
+      c.readings = read_sensors(s, w, i, c.controller->uses_concentration());
+    }
+  });
   for_robots(threads, w, kMinDecisionsPerChunk, [&](int, int begin, int end) {
     for (int i = begin; i < end; ++i) {
       Robot& r = w.robots[i];
       if (r.backup_steps_left > 0) continue;
       RobotControl& c = w.controls[i];
-      c.readings = read_sensors(s, w, i, c.controller->uses_concentration());
       c.controller->decide(c.readings, c.rng, r.command);
       r.backup_ended = false;
     }
@@ -124,6 +139,7 @@ void move(const Scenario& s, World& w, StepThreads& threads) {
 // order, as updating every robot (CellGrid::update leaves a robot that stays in its cell where it is).
 void refile_moved_robots(World& w) {
   StepScratch& t = w.scratch;
+  if (t.moved.empty()) return;
   std::sort(t.moved.begin(), t.moved.end());
   for (int i : t.moved) {
     w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);

@@ -88,8 +88,8 @@ const std::vector<BadInput>& cases() {
       {"MorePucksThanFitOnTheGrid",
        "[pucks]\ncount = 5000\n",
        {"run"},
-       {"{file}: pucks.count = 5000: more pucks than fit on a grid in a 0.9 x 0.9 m arena with radius 0.015 m (at most "
-        "841) (line 2)"}},
+       {"{file}: pucks.count = 5000: more pucks than fit on the layout's 71 x 71 grid in a 0.9 x 0.9 m arena with "
+        "radius 0.015 m (at most 841) (line 2)"}},
       {"MorePucksThanFitAtRandom",
        "[pucks]\ncount = 2000\nlayout = \"random\"\n",
        {"run"},
@@ -480,6 +480,12 @@ const std::vector<BadInput>& cases() {
        {"{file}: factor[1] = controller: a Morris design screens numeric ranges: give range = { from, to }, or cross = "
         "true to repeat the screening at each value (line 5)"},
        Setup::kExperiment},
+      {"ExperimentCrossInAGrid",
+       "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\"]\ncross = true\n",
+       {SWEEP},
+       {"{file}: factor[1].cross = true: only for design = \"morris\" or \"one-at-a-time\" (a grid crosses every "
+        "factor) (line 4)"},
+       Setup::kExperiment},
       {"ExperimentMorrisWithoutItsTable",
        "design = \"morris\"\n[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09 }\n",
        {SWEEP},
@@ -519,8 +525,8 @@ const std::vector<BadInput>& cases() {
       {"ExperimentValueBreaksAnotherKey",
        "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.2]\n",
        {SWEEP},
-       {"{file}: pucks.count = 49: more pucks than fit on a grid in a 0.2 x 0.9 m arena with radius 0.015 m (at most "
-        "145) (with arena.width_m = 0.2, line 3)"},
+       {"{file}: pucks.count = 49: more pucks than fit on the layout's 7 x 7 grid in a 0.2 x 0.9 m arena with "
+        "radius 0.015 m (at most 25) (with arena.width_m = 0.2, line 3)"},
        Setup::kExperiment},
       {"ExperimentCombinationThatCannotRun",
        "[[factor]]\nkey = \"arena.width_m\"\nvalues = [0.3, 0.9]\n[[factor]]\nkey = \"robots.count\"\nvalues = [2, 40]\n",
@@ -544,11 +550,19 @@ const std::vector<BadInput>& cases() {
       {"SweepZeroThreads", "", {SWEEP, "--threads", "0"}, {"--threads = 0: must be in [1, 256]"}, Setup::kExperiment},
       // plot.
       {"PlotMissingDirectory", nullptr, {"plot", "{dir}/none"}, {"DIR = {dir}/none: no such directory"}},
+      // Shards and merge (tests/sweep_shard_test.cpp has the refused shard sets).
+      {"ShardBeyondItsCount", nullptr, {"reproduce", "--shard", "4/3", "--out", "{dir}/res"},
+       {"--shard = 4/3: K must be in [1, N] = [1, 3]"}},
+      {"ShardNotAFraction", nullptr, {"reproduce", "--shard", "2", "--out", "{dir}/res"},
+       {"--shard = 2: must be K/N, shard K of N (e.g. 2/8)"}},
+      {"MergeNotAShard", nullptr, {"merge", "{dir}", "--out", "{dir}/merged"},
+       {"{dir}: holds no journal (.journal.jsonl): not a shard of a sweep"}},
       {"PlotNotAnOutputDirectory",
        nullptr,
        {"plot", "{dir}"},
        {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json), of `stigmergy reproduce` "
         "(curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"}},
+#ifdef STIGMERGY_VIEW_BINARY
       // stigmergy view: checked before any window opens (so with or without a display).
       {"ViewReplayDirMissing", nullptr, {"view", "--replay", "{dir}/nothing"},
        {"--replay = {dir}/nothing: no such directory"}},
@@ -569,6 +583,15 @@ const std::vector<BadInput>& cases() {
        {"--speed = -2: a real-time factor in [0, 1000000] (0: as fast as it goes)"}},
       {"ViewNoRobots", nullptr, {"view", "--robots", "0"}, {"--robots: robots.count = 0: must be an integer in [1, 100000]"}},
       {"ViewNoDisplay", nullptr, {"view"}, {"no display: set DISPLAY or use xvfb-run"}, Setup::kNoDisplay},
+#else
+      // A build without the window (the sanitize and tsan presets): `stigmergy view` says so.
+      {"ViewNotBuilt",
+       nullptr,
+       {"view"},
+       {"view: the viewer was not built (" + (fs::path(STIGMERGY_BINARY).parent_path() / "stigmergy-view").string() +
+        " is missing): install its packages with `make deps` (libglfw3-dev, libimgui-dev, libgl-dev) and build "
+        "again"}},
+#endif
   };
   return rows;
 }

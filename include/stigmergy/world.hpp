@@ -171,7 +171,7 @@ struct Robot {
 // derived from seed, run and robot) and the readings of its last decision.
 struct RobotControl {
   Readings readings;
-  std::unique_ptr<Controller> controller;
+  ControllerPtr controller;  // copies by clone(): a World copies whole
   Rng rng;
 };
 
@@ -222,6 +222,9 @@ struct World {
 World make_world(const Scenario& scenario, std::uint64_t run = 0);
 
 Derived derive(const Scenario& scenario);
+
+// Sizes w.scratch for w.robots (make_world does; a world read from an archive needs it too).
+void size_step_scratch(World& w);
 
 // Floor pucks change only through these, which keep the puck grid and the detectors' rows in step with
 // puck_holder (Rule 1 takes a puck; Rule 2 lays one down at (x, y)).

@@ -236,8 +236,14 @@ SectorCounts concentration_counts_indexed(const World& w, int robot) {
   return N;
 }
 
+// Below this many pucks the loop over every puck is the faster of the two, and both give the same counts
+// (BM_ConcentrationIndexed vs BM_ConcentrationBruteForce, RelWithDebInfo: 202 vs 157 ns at the paper's 49
+// pucks, 384 vs 1,402 ns at 490).
+constexpr std::size_t kIndexedFromPucks = 80;
+
 std::array<double, kSectors> concentration_detectors(const Scenario& s, const World& w, int robot) {
-  const SectorCounts N = concentration_counts_indexed(w, robot);
+  const SectorCounts N = w.puck_x.size() < kIndexedFromPucks ? concentration_counts_brute_force(w, robot)
+                                                             : concentration_counts_indexed(w, robot);
   std::array<double, kSectors> D{};
   for (int k = 0; k < kSectors; ++k) D[k] = static_cast<double>(N[k]) / s.pucks.count;
   return D;

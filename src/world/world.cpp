@@ -93,6 +93,20 @@ void move_floor_puck(World& w, int puck, double x_m, double y_m) {
   if (!w.puck_rows.insert(puck, x_m, y_m)) w.puck_rows.refile(w.puck_x, w.puck_y, w.puck_holder);
 }
 
+void size_step_scratch(World& w) {
+  const int m = static_cast<int>(w.robots.size());
+  StepScratch& t = w.scratch;
+  t.robot_cell.assign(m, -1);
+  t.overlaps.assign(m, 0);
+  t.scoop.assign(m, -1);
+  t.closes.assign(m, 0);
+  t.recheck_step.assign(m, -1);
+  t.moved.clear();
+  t.moved.reserve(m);
+  t.is_moved.assign(m, 0);
+  t.chunks.assign(kMaxThreads, {});
+}
+
 World make_world(const Scenario& s, std::uint64_t run) {
   World w;
   w.derived = derive(s);
@@ -128,16 +142,7 @@ World make_world(const Scenario& s, std::uint64_t run) {
   const double robot_cell = std::max(2.0 * s.robots.radius_m, w.derived.ir_reach_m + s.robots.radius_m);
   w.robot_grid.reset(s.arena.width_m, s.arena.height_m, robot_cell, m);
   for (int i = 0; i < m; ++i) w.robot_grid.insert(i, w.robots[i].x_m, w.robots[i].y_m);
-  StepScratch& t = w.scratch;
-  t.robot_cell.assign(m, -1);
-  t.overlaps.assign(m, 0);
-  t.scoop.assign(m, -1);
-  t.closes.assign(m, 0);
-  t.recheck_step.assign(m, -1);
-  t.moved.clear();
-  t.moved.reserve(m);
-  t.is_moved.assign(m, 0);
-  t.chunks.assign(kMaxThreads, {});
+  size_step_scratch(w);
   return w;
 }
 
