@@ -148,15 +148,13 @@ void refile_moved_robots(World& w) {
   t.moved.clear();
 }
 
-// Robot i's pair pushes, exactly as the serial contacts stage makes them: every robot j > i of the cells
-// near i that overlaps it is pushed apart from it (j < i did it when its turn came), in the grid's order.
-// Penetration is removed along the contact normal, half each; a push never goes through a wall: a robot
-// against one slides along it, and the share of the push that the wall stops goes to the other robot of the
-// pair. (Clamping to the walls after the pushes undoes them instead, and a robot pinned against a wall by
-// another then stays inside it.) Returns whether it pushed; `push_max` grows to the farthest any robot now
-// lies from where the stage found it.
-bool push_apart(const Scenario& s, World& w, int i, int pass, double& push_max) {
-  constexpr int kPairIterations = 64;  // a pair wedged between two walls separates geometrically
+constexpr int kPairIterations = 64;  // a pair wedged between two walls separates geometrically
+
+// One push of two overlapping robots apart, along the contact normal, half each: a push never goes
+// through a wall: a robot against one slides along it, and the share of the push that the wall stops goes
+// to the other robot of the pair. (Clamping to the walls after the pushes undoes them instead, and a robot
+// pinned against a wall by another then stays inside it.) False, and nothing moved, when they do not overlap.
+bool push_pair(const Scenario& s, Robot& a, Robot& b) {
   const double R = s.robots.radius_m;
   const double min_d = 2.0 * R, min_d2 = min_d * min_d;
   const double x_max = s.arena.width_m - R, y_max = s.arena.height_m - R;
@@ -169,6 +167,33 @@ bool push_apart(const Scenario& s, World& w, int i, int pass, double& push_max) 
     r.y_m = cy;
     return got;
   };
+  double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= min_d2) return false;
+  const double d = std::sqrt(d2);
+  if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
+    dx = 1.0;
+    dy = 0.0;
+  } else {
+    dx /= d;
+    dy /= d;
+  }
+  // A hair more than the penetration, so that rounding never leaves the pair overlapping.
+  const double half = 0.5 * (min_d - d) + 1e-12;
+  const double got_a = push(a, -dx, -dy, half);
+  const double got_b = push(b, dx, dy, 2.0 * half - got_a);
+  if (got_a + got_b < 2.0 * half) push(a, -dx, -dy, 2.0 * half - got_a - got_b);
+  return true;
+}
+
+// Robot i's pair pushes, exactly as the serial contacts stage makes them: every robot j > i of the cells
+// near i that overlaps it is pushed apart from it (j < i did it when its turn came), in the grid's order.
+// Penetration is removed along the contact normal, half each; a push never goes through a wall: a robot
+// against one slides along it, and the share of the push that the wall stops goes to the other robot of the
+// pair. (Clamping to the walls after the pushes undoes them instead, and a robot pinned against a wall by
+// another then stays inside it.) Returns whether it pushed; `push_max` grows to the farthest any robot now
+// lies from where the stage found it.
+bool push_apart(const Scenario& s, World& w, int i, int pass, double& push_max) {
   StepScratch& t = w.scratch;
   auto note_moved = [&](int k) {
     const Robot& r = w.robots[k];
@@ -180,26 +205,10 @@ bool push_apart(const Scenario& s, World& w, int i, int pass, double& push_max) 
   };
   Robot& a = w.robots[i];
   bool pushed = false;
-  w.robot_grid.for_each_near(a.x_m, a.y_m, min_d, [&](int j) {
+  w.robot_grid.for_each_near(a.x_m, a.y_m, 2.0 * s.robots.radius_m, [&](int j) {
     if (j <= i) return true;
     Robot& b = w.robots[j];
-    for (int it = 0; it < kPairIterations; ++it) {
-      double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 >= min_d2) break;
-      double d = std::sqrt(d2);
-      if (d == 0.0) {  // coincident centres: any normal will do, this one is deterministic
-        dx = 1.0;
-        dy = 0.0;
-      } else {
-        dx /= d;
-        dy /= d;
-      }
-      // A hair more than the penetration, so that rounding never leaves the pair overlapping.
-      const double half = 0.5 * (min_d - d) + 1e-12;
-      const double got_a = push(a, -dx, -dy, half);
-      const double got_b = push(b, dx, dy, 2.0 * half - got_a);
-      if (got_a + got_b < 2.0 * half) push(a, -dx, -dy, 2.0 * half - got_a - got_b);
+    for (int it = 0; it < kPairIterations && push_pair(s, a, b); ++it) {
       if (pass == 0 && it == 0) ++w.counters.robot_contacts;
       pushed = true;
       note_moved(j);
@@ -369,6 +378,118 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
   }
 }
 
+// The stages of move, contacts and grippers when one chunk holds every robot (one thread, or fewer robots
+// than two chunks): each robot's whole work in one pass, in index order, as the stages were before they
+// were split for threads. The split costs more than it saves at the paper's scale (callgrind, 2 robots:
+// about 1,300 instructions a step split, 820 in one pass). Both orders give the same poses, pucks, grids and
+// counters (tests/step_threads_test.cpp); they differ only in what the clearances (caches that skip queries
+// whose answer is known, never change one) hold after a push.
+
+// Tracking and motion (Stage::kTrack, kMove), each robot alone. Flattened (as is the serial contacts
+// stage): with the split stages beside them in this file, LTO no longer inlines the tracking law, the arc and
+// the grid update into them by itself, and the calls cost the paper's scale about 5%.
+[[gnu::flatten]] void move_serially(const Scenario& s, World& w) {
+  for (Robot& r : w.robots) integrate_arc(r, track(s, w, r), s.motion.dt_s);
+}
+
+// Contacts (SPEC 1): walls first, then robot-robot penetration removed pair by pair in index order (the
+// lower index pushes), passes repeated until no pair overlaps, to settle chains of contacts.
+[[gnu::flatten]] void resolve_contacts_serially(const Scenario& s, World& w) {
+  // A jam of several robots settles geometrically, a pass at a time (14 passes at most in 20-robot runs of
+  // the immune navigator); the loop stops at the first pass without an overlap, so the bound costs nothing.
+  constexpr int kPasses = 64;
+  const double R = s.robots.radius_m;
+  const double min_d = 2.0 * R;
+  const double x_max = s.arena.width_m - R, y_max = s.arena.height_m - R;
+  const int m = static_cast<int>(w.robots.size());
+  // The farthest any robot got since the last contacts stage (|dx| + |dy| bounds the distance): two robots
+  // came at most twice that nearer to each other.
+  double travel = 0.0;
+  for (Robot& r : w.robots) {
+    const double x = std::clamp(r.x_m, R, x_max), y = std::clamp(r.y_m, R, y_max);
+    if (x != r.x_m || y != r.y_m) {
+      ++w.counters.wall_contacts;
+      r.x_m = x;
+      r.y_m = y;
+    }
+    travel = std::max(travel, std::abs(x - r.contact_clearance.x_m) + std::abs(y - r.contact_clearance.y_m));
+  }
+  travel *= 2.0;
+  bool moved = true, pushed = false;
+  for (int pass = 0; pass < kPasses && moved; ++pass) {
+    // The grid must hold where the robots are now (after the move, or the last pass), or a pair that has
+    // just come into contact across a cell border is missed.
+    for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
+    moved = false;
+    for (int i = 0; i < m; ++i) {
+      Robot& a = w.robots[i];
+      // Until the first push every robot stands where the step's move left it, and a robot whose clearance
+      // outlasts the travel touches no other (issue 2: speed); the pairs met are those of the full search.
+      const bool unpushed = !pushed;
+      ContactClearance& c = a.contact_clearance;
+      if (unpushed && c.slack_m > travel) {
+        c.slack_m -= travel;
+        continue;
+      }
+      double nearest2 = std::numeric_limits<double>::infinity();
+      w.robot_grid.for_each_near(a.x_m, a.y_m, min_d, [&](int j) {
+        if (j == i) return true;
+        Robot& b = w.robots[j];
+        if (unpushed) {
+          const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+          nearest2 = std::min(nearest2, dx * dx + dy * dy);
+        }
+        if (j < i) return true;
+        for (int it = 0; it < kPairIterations && push_pair(s, a, b); ++it) {
+          if (pass == 0 && it == 0) ++w.counters.robot_contacts;
+          moved = pushed = true;
+        }
+        return true;
+      });
+      // No robot nearer than the nearest one met, nor than the edge of the cells searched.
+      if (unpushed) {
+        const double clear = std::min(std::sqrt(nearest2), w.robot_grid.unvisited_distance(a.x_m, a.y_m, min_d));
+        c.slack_m = clear - min_d - kContactRounding_m;
+      }
+    }
+  }
+  // After a pass without overlaps the grid is already current; only a jam that used every pass moved since.
+  if (moved)
+    for (int i = 0; i < m; ++i) w.robot_grid.update(i, w.robots[i].x_m, w.robots[i].y_m);
+  // Pushes moved robots after their clearances were measured: measure them all again at the next step.
+  for (Robot& r : w.robots) {
+    r.contact_clearance.x_m = r.x_m;
+    r.contact_clearance.y_m = r.y_m;
+    if (pushed) r.contact_clearance.slack_m = -1.0;
+  }
+}
+
+// Rule 1 and Rule 2 (as operate_grippers below), each robot asking and acting in its turn.
+[[gnu::flatten]] void operate_grippers_serially(const Scenario& s, World& w) {
+  const int m = static_cast<int>(w.robots.size());
+  for (int i = 0; i < m; ++i) {
+    Robot& r = w.robots[i];
+    if (r.backup_steps_left > 0) continue;
+    if (r.held_puck < 0) {
+      const int p = scoop_through_clearance(s, w, i);
+      if (p < 0) continue;
+      take_puck(w, p, i);
+      r.held_puck = p;
+      ++w.counters.pickups;
+    } else if (r.command.drop_allowed && microswitch_through_clearance(s, w, i)) {
+      const int p = r.held_puck;
+      puck_at_gripper(s, w, r, w.puck_x[p], w.puck_y[p]);
+      lay_puck(w, p, w.puck_x[p], w.puck_y[p]);
+      r.held_puck = -1;
+      ++w.counters.drops;
+      r.backup_steps_left = w.derived.backup_steps;
+      r.command.motion = Motion::kReverse;
+      continue;
+    }
+    puck_at_gripper(s, w, r, w.puck_x[r.held_puck], w.puck_y[r.held_puck]);
+  }
+}
+
 }  // namespace
 
 void step(const Scenario& s, World& w) {
@@ -378,9 +499,15 @@ void step(const Scenario& s, World& w) {
 
 void step(const Scenario& s, World& w, StepThreads& threads) {
   if (w.step % w.derived.steps_per_decision == 0) sense_and_decide(s, w, threads);  // Stage::kSense, kDecide
-  move(s, w, threads);                                                              // kTrack, kMove
-  resolve_contacts(s, w, threads);                                                  // kContacts
-  operate_grippers(s, w, threads);                                                  // kGripper
+  if (threads.size() == 1 || static_cast<int>(w.robots.size()) < 2 * kMinRobotsPerChunk) {
+    move_serially(s, w);               // kTrack, kMove
+    resolve_contacts_serially(s, w);   // kContacts
+    operate_grippers_serially(s, w);   // kGripper
+  } else {
+    move(s, w, threads);               // the same stages, each robot's share in parallel, the shared
+    resolve_contacts(s, w, threads);   // effects committed in index order
+    operate_grippers(s, w, threads);
+  }
   ++w.step;
   w.time_s = static_cast<double>(w.step) * s.motion.dt_s;
 }

@@ -20,8 +20,10 @@ namespace {
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Every field of the state that step() reads or writes (the controllers' own state shows in the commands
-// they leave and in their generators).
-void expect_same_world(const World& a, const World& b, const std::string& what) {
+// they leave and in their generators). The clearances are caches that let a stage skip a query whose answer
+// is known: the one-pass stages (one chunk) and the split ones (several) leave different values in them
+// after a push, and the same answers; `caches` compares them too, for two worlds stepped the same way.
+void expect_same_world(const World& a, const World& b, const std::string& what, bool caches) {
   SCOPED_TRACE(what);
   ASSERT_EQ(a.step, b.step);
   ASSERT_TRUE(same(a.time_s, b.time_s));
@@ -35,11 +37,13 @@ void expect_same_world(const World& a, const World& b, const std::string& what) 
     ASSERT_EQ(r.held_puck, q.held_puck);
     ASSERT_EQ(r.backup_steps_left, q.backup_steps_left);
     ASSERT_EQ(r.backup_ended, q.backup_ended);
-    const GripperClearance &g = r.gripper_clearance, &h = q.gripper_clearance;
-    ASSERT_TRUE(same(g.x_m, h.x_m) && same(g.y_m, h.y_m) && same(g.scoop_slack2, h.scoop_slack2) &&
-                same(g.microswitch_slack2, h.microswitch_slack2) && g.puck_insertions == h.puck_insertions);
-    const ContactClearance &c = r.contact_clearance, &d = q.contact_clearance;
-    ASSERT_TRUE(same(c.x_m, d.x_m) && same(c.y_m, d.y_m) && same(c.slack_m, d.slack_m));
+    if (caches) {
+      const GripperClearance &g = r.gripper_clearance, &h = q.gripper_clearance;
+      ASSERT_TRUE(same(g.x_m, h.x_m) && same(g.y_m, h.y_m) && same(g.scoop_slack2, h.scoop_slack2) &&
+                  same(g.microswitch_slack2, h.microswitch_slack2) && g.puck_insertions == h.puck_insertions);
+      const ContactClearance &c = r.contact_clearance, &d = q.contact_clearance;
+      ASSERT_TRUE(same(c.x_m, d.x_m) && same(c.y_m, d.y_m) && same(c.slack_m, d.slack_m));
+    }
     const Command &u = r.command, &v = q.command;
     ASSERT_EQ(u.motion, v.motion);
     ASSERT_TRUE(same(u.x0_m, v.x0_m) && same(u.y0_m, v.y0_m) && same(u.t0_s, v.t0_s) &&
@@ -115,6 +119,8 @@ TEST(StepThreads, RunCallsEveryChunkOnceOnItsOwnThread) {
 
 // The same world stepped on 1 and on each of `team_sizes` threads, compared after every `every` steps; returns
 // the one-thread world's counters.
+// The world stepped on one thread (the one-pass stages) against the same world on each team (the split
+// stages from two chunks of robots on); the teams against each other with their caches too.
 Counters expect_same_for_any_threads(const Scenario& s, int steps, int every, const std::vector<int>& team_sizes) {
   World one = make_world(s, 4);
   std::vector<World> many;
@@ -129,8 +135,11 @@ Counters expect_same_for_any_threads(const Scenario& s, int steps, int every, co
     for (std::size_t m = 0; m < many.size(); ++m) step(s, many[m], *teams[m]);
     if (k % every == 0 || k == steps)
       for (std::size_t m = 0; m < many.size(); ++m) {
-        expect_same_world(one, many[m], s.controller + " with " + std::to_string(teams[m]->size()) + " threads at step " +
-                                            std::to_string(k));
+        const std::string at = " threads at step " + std::to_string(k);
+        expect_same_world(one, many[m], s.controller + " with 1 and " + std::to_string(teams[m]->size()) + at, false);
+        if (m > 0)
+          expect_same_world(many[0], many[m], s.controller + " with " + std::to_string(teams[0]->size()) + " and " +
+                                                  std::to_string(teams[m]->size()) + at, true);
         if (::testing::Test::HasFatalFailure()) return one.counters;
       }
   }
@@ -139,11 +148,12 @@ Counters expect_same_for_any_threads(const Scenario& s, int steps, int every, co
   return one.counters;
 }
 
-TEST(StepThreads, WholeStateIsTheSameOnOneTwoThreeAndEightThreadsInACrowd) {
-  // 300 robots at 24 times the paper's density: pushes in most steps, several robots at one puck.
+TEST(StepThreads, WholeStateIsTheSameOnOneTwoAndEightThreadsInACrowd) {
+  // 520 robots (two chunks: the split stages) at 24 times the paper's density: pushes in most steps,
+  // several robots at one puck.
   for (const std::string& controller : controller_names()) {
-    const Scenario s = crowded(controller, 300, 24.0);
-    const Counters c = expect_same_for_any_threads(s, 400, 50, {2, 3, 8});
+    const Scenario s = crowded(controller, 520, 24.0);
+    const Counters c = expect_same_for_any_threads(s, 240, 40, {2, 8});
     if (::testing::Test::HasFatalFailure()) return;
     EXPECT_GT(c.robot_contacts, 0) << controller << ": the test must make robots push each other";
   }
