@@ -17,6 +17,9 @@ option(STIGMERGY_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(STIGMERGY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(STIGMERGY_MPI "Build the MPI plugin for sweeps across MPI ranks, when Open MPI is installed" ON)
 option(STIGMERGY_BUILD_VIEW "Build stigmergy-view, the window of `stigmergy view` (GLFW, OpenGL 3, Dear ImGui)" ON)
+# CI turns it off (the ci preset): every executable's LTO link generates the whole core's code again, and the
+# arithmetic is fixed by -ffp-contract=off either way, so the results are the same bits (the pinned hashes).
+option(STIGMERGY_LTO "Link Release builds with link-time optimisation" ON)
 option(STIGMERGY_BUILD_PYTHON "Build the Python module (python/: pybind11-dev, python3-dev, python3-numpy)" ON)
 
 find_package(fmt REQUIRED)
@@ -56,7 +59,7 @@ endif()
 # Release builds link with link-time optimisation: step()'s stages live in one file each (tracking, gripper,
 # cell grid), and LTO inlines them across files into the physics loop (issue 2: speed). The flags that fix the
 # arithmetic go to the link too, since with LTO the code is generated there.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT STIGMERGY_SANITIZE AND NOT STIGMERGY_FUZZ)
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND STIGMERGY_LTO AND NOT STIGMERGY_SANITIZE AND NOT STIGMERGY_FUZZ)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT STIGMERGY_LTO_SUPPORTED OUTPUT STIGMERGY_LTO_MESSAGE LANGUAGES CXX)
   if(STIGMERGY_LTO_SUPPORTED)
