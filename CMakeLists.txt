@@ -38,6 +38,11 @@ target_compile_options(stigmergy_flags INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(STIGMERGY_WERROR)
   target_compile_options(stigmergy_flags INTERFACE -Werror)
 endif()
+# GCC 12 warns, at -O3 without LTO, that std::string's operator+ with a short literal may overlap its own
+# copy (-Wrestrict, GCC bug 105329, a false positive fixed in GCC 13): off there, so -Werror stays usable.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(stigmergy_flags INTERFACE -Wno-restrict)
+endif()
 if(STIGMERGY_SANITIZE)
   target_compile_options(stigmergy_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
