@@ -43,11 +43,11 @@ bench: build
 # the tests `make tsan` runs under ThreadSanitizer (many workers, kills and resumes: the slowest under ASan,
 # 320 s of the suite's 640); the sanitize preset leaves out the window, whose model is still tested.
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|$(TSAN_TESTS)'"
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)'"
 
 # ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
 # 2 and 8 workers, killed and resumed (reproduce and sweep).
-TSAN_TESTS := RankRunner|ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay
+TSAN_TESTS := RankRunner|ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay|StepThreads|SwarmCli
 tsan:
 	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R '$(TSAN_TESTS)'"
 

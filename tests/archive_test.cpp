@@ -40,7 +40,7 @@ TEST_P(EveryController, ACopiedWorldContinuesIdentically) {
   World w = make_world(s, 0);
   advance(s, w, 3001);  // between decisions
   World copy = w;
-  EXPECT_NE(copy.robots[0].controller.get(), w.robots[0].controller.get());
+  EXPECT_NE(copy.controls[0].controller.get(), w.controls[0].controller.get());
   advance(s, w, 6000);
   advance(s, copy, 6000);
   expect_same(w, copy);

@@ -19,6 +19,7 @@ struct ReproduceArgs {
   ScenarioOptions scenario;
   int runs = kReproduceDefaultRuns;
   int jobs = usable_cpus();
+  int threads = 1;
   std::string out_dir;
   bool resume = false;
   bool figures = true;
@@ -36,6 +37,7 @@ int reproduce_command(const ReproduceArgs& args) {
   SweepOptions s;
   s.experiment = std::move(e);
   s.jobs = args.jobs;
+  s.threads = args.threads;
   s.shard = shard;
   s.mpi = mpi;
   if (shard.count > 0) s.recipe = recipe_json(recipe);
@@ -65,6 +67,7 @@ Action add_reproduce_command(CLI::App& app) {
                   "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
                   "results do not depend on it")
       ->type_name("J");
+  add_threads_option(*cmd, args->threads);  // per run: --jobs x --threads threads in all
   cmd->add_option("--max-minutes", args->scenario.max_minutes,
                   "Cap on simulated minutes; a run reaching it is right-censored")
       ->type_name("M");

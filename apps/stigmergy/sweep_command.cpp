@@ -22,6 +22,7 @@ namespace {
 struct SweepArgs {
   std::string file;
   int jobs = usable_cpus();
+  int threads = 1;
   std::string out_dir;
   bool resume = false;
   std::optional<int> replicates;
@@ -41,6 +42,7 @@ int sweep_command(const SweepArgs& args) {
   SweepOptions s;
   s.experiment = std::move(e);
   s.jobs = args.jobs;
+  s.threads = args.threads;
   s.shard = shard;
   s.mpi = mpi;
   if (shard.count > 0) s.recipe = recipe_json(recipe);
@@ -70,6 +72,7 @@ Action add_sweep_command(CLI::App& app) {
                   "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
                   "results do not depend on it")
       ->type_name("J");
+  add_threads_option(*cmd, args->threads);  // per run: --jobs x --threads threads in all
   cmd->add_option("--out", args->out_dir,
                   "Output directory (default results/NAME, NAME the experiment's; a shard's results/NAME/shard-K-of-N)")
       ->type_name("DIR");

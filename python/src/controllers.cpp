@@ -169,7 +169,7 @@ class PythonController final : public Controller {
         if (w.robots[j].backup_steps_left == 0) h.batch_robots.push_back(j);
       const auto k = static_cast<py::ssize_t>(h.batch_robots.size());
       ReadingsBatch b;
-      b.time_s = w.robots[robot_].readings.time_s;
+      b.time_s = w.controls[robot_].readings.time_s;
       b.robot = py::array_t<int>(k);
       b.pose = py::array_t<double>({k, py::ssize_t{3}});
       b.obstacle = py::array_t<bool>({k, py::ssize_t{kSectors}});
@@ -185,19 +185,20 @@ class PythonController final : public Controller {
       py::list rngs;
       for (py::ssize_t r = 0; r < k; ++r) {
         const Robot& x = w.robots[h.batch_robots[r]];
+        const Readings& in = w.controls[h.batch_robots[r]].readings;
         robot(r) = h.batch_robots[r];
-        pose(r, 0) = x.readings.pose.x_m;
-        pose(r, 1) = x.readings.pose.y_m;
-        pose(r, 2) = x.readings.pose.theta_rad;
+        pose(r, 0) = in.pose.x_m;
+        pose(r, 1) = in.pose.y_m;
+        pose(r, 2) = in.pose.theta_rad;
         for (int s = 0; s < kSectors; ++s) {
-          obstacle(r, s) = x.readings.obstacle[s];
-          concentration(r, s) = x.readings.concentration[s];
+          obstacle(r, s) = in.obstacle[s];
+          concentration(r, s) = in.concentration[s];
         }
-        holding(r) = x.readings.holding;
-        backup_ended(r) = x.readings.backup_ended;
+        holding(r) = in.holding;
+        backup_ended(r) = in.backup_ended;
         b.commands.append(py::cast(x.command));
         rngs.append(h.rngs[h.batch_robots[r]]);
-        h.rng_of[h.batch_robots[r]]->lent = &w.robots[h.batch_robots[r]].rng;
+        h.rng_of[h.batch_robots[r]]->lent = &w.controls[h.batch_robots[r]].rng;
       }
       struct Return {
         PythonHost& h;
@@ -255,7 +256,7 @@ std::unique_ptr<Controller> adapter_for(const std::shared_ptr<PythonHost>& host,
 void install(Simulation& sim, std::shared_ptr<PythonHost> host) {
   host->world = sim.world.get();
   const int m = static_cast<int>(sim.world->robots.size());
-  for (int i = 0; i < m; ++i) sim.world->robots[i].controller = adapter_for(host, i);
+  for (int i = 0; i < m; ++i) sim.world->controls[i].controller = adapter_for(host, i);
   sim.host = std::move(host);
   sim.controller_name = "python";
 }
@@ -294,7 +295,7 @@ void copy_python_host(const Simulation& from, Simulation& to) {
   const py::object objects = py::module_::import("copy").attr("deepcopy")(python_controller_objects(from));
   auto host = host_for(objects, static_cast<int>(to.world->robots.size()));
   host->world = to.world.get();
-  for (Robot& r : to.world->robots) static_cast<PythonController&>(*r.controller).rebind(host);
+  for (RobotControl& c : to.world->controls) static_cast<PythonController&>(*c.controller).rebind(host);
   to.host = std::move(host);
   to.controller_name = from.controller_name;
 }
@@ -344,7 +345,7 @@ void raise_pending_error(Simulation& sim) {
 }
 
 ControllerState controller_state(const Simulation& sim, int robot) {
-  return sim.world->robots[robot].controller->state();
+  return sim.world->controls[robot].controller->state();
 }
 
 void bind_controllers(py::module_& m) {

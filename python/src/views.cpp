@@ -3,8 +3,8 @@
 // taken before sim.step() shows the state after it. np.array(view) copies.
 //
 // Every assumption about the World's memory layout is in this file: the pose as x_m, y_m, theta_rad, three
-// consecutive doubles in each Robot, robots sizeof(Robot) apart; pucks as the arrays puck_x, puck_y and
-// puck_holder.
+// consecutive doubles in each Robot, robots sizeof(Robot) apart; the readings in each RobotControl,
+// sizeof(RobotControl) apart; pucks as the arrays puck_x, puck_y and puck_holder.
 #include <pybind11/numpy.h>
 
 #include <fmt/format.h>
@@ -28,11 +28,13 @@ py::ssize_t bytes_between(const void* from, const void* to) {
 }
 
 constexpr auto kRobotStride = static_cast<py::ssize_t>(sizeof(Robot));
+constexpr auto kControlStride = static_cast<py::ssize_t>(sizeof(RobotControl));
 
 struct RobotsView {
   py::object owner;  // the Simulation
   Simulation* sim;
   const std::vector<Robot>& robots() const { return sim->world->robots; }
+  const Readings& readings() const { return sim->world->controls.front().readings; }
   py::ssize_t size() const { return static_cast<py::ssize_t>(robots().size()); }
 };
 
@@ -94,21 +96,20 @@ a_i, eq. 2; empty arrays for the other controllers): each robot's network lives 
                              "N int32: the puck held, -1 for none.")
       .def_property_readonly("obstacle",
                              [](const RobotsView& v) {
-                               const bool* o = v.robots().front().readings.obstacle.data();
+                               const bool* o = v.readings().obstacle.data();
                                return read_only(v.owner, o, {v.size(), kSectors},
-                                                {kRobotStride, static_cast<py::ssize_t>(sizeof(bool))});
+                                                {kControlStride, static_cast<py::ssize_t>(sizeof(bool))});
                              },
                              "N x 5 bool: the IR bits S1..S5 of each robot's last decision.")
       .def_property_readonly("concentration",
                              [](const RobotsView& v) {
-                               const double* c = v.robots().front().readings.concentration.data();
-                               return read_only(v.owner, c, {v.size(), kSectors}, {kRobotStride, 8});
+                               const double* c = v.readings().concentration.data();
+                               return read_only(v.owner, c, {v.size(), kSectors}, {kControlStride, 8});
                              },
                              "N x 5 float64: D_i (eq. 1) of each robot's last decision.")
       .def_property_readonly("microswitch",
                              [](const RobotsView& v) {
-                               return read_only(v.owner, &v.robots().front().readings.holding, {v.size()},
-                                                {kRobotStride});
+                               return read_only(v.owner, &v.readings().holding, {v.size()}, {kControlStride});
                              },
                              "N bool: the microswitch (a puck in the gripper) at each robot's last decision.")
       .def_property_readonly("antibody_level", [](const RobotsView& v) { return antibody_views(v, true); },

@@ -18,6 +18,7 @@ RunResult run_world(const Scenario& s, World& w, const RunOptions& options) {
     }
   };
   check();
+  StepThreads threads(options.threads);
   if (options.on_start) options.on_start(w);
   RunResult result;
   const int n = s.pucks.count;
@@ -26,7 +27,7 @@ RunResult run_world(const Scenario& s, World& w, const RunOptions& options) {
   const std::int64_t per_record = w.derived.steps_per_record;
   auto advance = [&](std::int64_t steps) {
     for (std::int64_t k = 0; k < steps; ++k) {
-      step(s, w);
+      step(s, w, threads);
       if (observe_every > 0 && w.step % observe_every == 0) options.on_observe(w);
       check();
     }

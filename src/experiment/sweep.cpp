@@ -23,6 +23,7 @@
 #include "stigmergy/error.hpp"
 #include "stigmergy/mpi_job.hpp"
 #include "stigmergy/outputs.hpp"
+#include "stigmergy/world.hpp"
 
 namespace stigmergy {
 
@@ -37,6 +38,8 @@ void check_options(const SweepOptions& o) {
   std::vector<Problem> problems;
   if (o.jobs < 1 || o.jobs > kMaxJobs)
     problems.push_back({"--jobs", "", fmt::format("{}", o.jobs), fmt::format("must be in [1, {}]", kMaxJobs)});
+  if (o.threads < 1 || o.threads > kMaxThreads)
+    problems.push_back({"--threads", "", fmt::format("{}", o.threads), fmt::format("must be in [1, {}]", kMaxThreads)});
   if (o.out_dir.empty()) problems.push_back({"--out", "", "\"\"", "must name a directory"});
   if (o.shard.count < 0 || (o.shard.count > 0 && (o.shard.index < 1 || o.shard.index > o.shard.count)))
     problems.push_back({"--shard", "", fmt::format("{}/{}", o.shard.index, o.shard.count), "must be K/N with 1 <= K <= N"});
@@ -145,6 +148,7 @@ SweepOutcome sweep(const SweepOptions& o) {
     ctx.scenarios = &plan.scenarios;
     ctx.seeds = &plan.seeds;
     ctx.check_invariants = o.check_invariants;
+    ctx.threads = o.threads;
     ctx.stop = o.stop;
     ctx.fingerprint = plan.fingerprint;
     const Clock::time_point start = Clock::now();
@@ -222,6 +226,7 @@ SweepOutcome sweep(const SweepOptions& o) {
   ctx.scenarios = &plan.scenarios;
   ctx.seeds = &plan.seeds;
   ctx.check_invariants = o.check_invariants;
+  ctx.threads = o.threads;
   ctx.stop = o.stop;
   ctx.abort = &pump.failed();
   ctx.fingerprint = plan.fingerprint;

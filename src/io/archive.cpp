@@ -22,11 +22,13 @@ constexpr std::uint32_t kFormatVersion = 1;
 static_assert(sizeof(void*) != 8 || sizeof(Scenario) == 560, "Scenario changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Network) == 152, "Network changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Antibody) == 88, "Antibody changed: update its list in archive.cpp");
-static_assert(sizeof(void*) != 8 || sizeof(Robot) == 2816, "Robot changed: update its list in archive.cpp");
+static_assert(sizeof(void*) != 8 || sizeof(Robot) == 216, "Robot changed: update its list in archive.cpp");
+static_assert(sizeof(void*) != 8 || sizeof(RobotControl) == 2600, "RobotControl changed: update archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Command) == 80, "Command changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Readings) == 88, "Readings changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(CellGrid) == 104, "CellGrid changed: update its list in archive.cpp");
-static_assert(sizeof(void*) != 8 || sizeof(World) == 592, "World changed: update its list in archive.cpp");
+// World: puck_rows (an index of the floor pucks) and scratch are rebuilt on restore, not saved.
+static_assert(sizeof(void*) != 8 || sizeof(World) == 1288, "World changed: update its list in archive.cpp");
 
 // The two directions behind one interface: `io(x)` writes x, or reads into it.
 struct Saver {
@@ -148,9 +150,10 @@ void grid_fields(Io& a, CellGrid& g) {
   a.io(g.insertions);
 }
 
-// Everything of a robot but its controller and generator, which save themselves.
+// Everything of a robot but its controller and generator, which save themselves: its physical state and the
+// readings of its last decision.
 template <typename Io>
-void robot_fields(Io& a, Robot& r) {
+void robot_fields(Io& a, Robot& r, Readings& in) {
   a.io(r.x_m);
   a.io(r.y_m);
   a.io(r.theta_rad);
@@ -180,7 +183,6 @@ void robot_fields(Io& a, Robot& r) {
   a.io(c.turn_rate_radps);
   a.io(c.turn_left_rad);
   a.io(c.drop_allowed);
-  Readings& in = r.readings;
   a.io(in.time_s);
   a.io(in.pose.x_m);
   a.io(in.pose.y_m);
@@ -196,16 +198,15 @@ constexpr std::int64_t kCountLimit = std::int64_t{1} << 62;
 
 // What step() can rely on in a robot it did not make itself: no NaN anywhere, finite poses, velocities and
 // command anchors (a turn's angle and a clearance may be infinite), a back-up no longer than Rule 2's.
-bool robot_plausible(const Robot& r, const Derived& d) {
+bool robot_plausible(const Robot& r, const Readings& in, const Derived& d) {
   const double finite[] = {r.x_m, r.y_m, r.theta_rad, r.cos_theta, r.sin_theta, r.v_mps, r.omega_radps,
                            r.gripper_clearance.x_m, r.gripper_clearance.y_m, r.contact_clearance.x_m,
                            r.contact_clearance.y_m, r.command.x0_m, r.command.y0_m, r.command.t0_s,
                            r.command.heading_rad, r.command.cos_heading, r.command.sin_heading,
-                           r.command.turn_rate_radps, r.readings.time_s, r.readings.pose.x_m, r.readings.pose.y_m,
-                           r.readings.pose.theta_rad};
+                           r.command.turn_rate_radps, in.time_s, in.pose.x_m, in.pose.y_m, in.pose.theta_rad};
   for (double v : finite)
     if (!std::isfinite(v)) return false;
-  for (double v : r.readings.concentration)
+  for (double v : in.concentration)
     if (!std::isfinite(v)) return false;
   const double not_nan[] = {r.gripper_clearance.scoop_slack2, r.gripper_clearance.microswitch_slack2,
                             r.contact_clearance.slack_m, r.command.turn_left_rad};
@@ -305,10 +306,11 @@ std::string save_world(const World& w) {
   a.io(w.step);
   a.io(w.time_s);
   out.put(static_cast<std::uint64_t>(w.robots.size()));
-  for (const Robot& r : w.robots) {
-    robot_fields(a, const_cast<Robot&>(r));
-    out.put(std::string_view(r.rng.state()));
-    r.controller->save(out);
+  for (std::size_t i = 0; i < w.robots.size(); ++i) {
+    const RobotControl& c = w.controls[i];
+    robot_fields(a, const_cast<Robot&>(w.robots[i]), const_cast<Readings&>(c.readings));
+    out.put(std::string_view(c.rng.state()));
+    c.controller->save(out);
   }
   Saver b{out};
   b.io_vector(w.puck_x, [&](double& x) { b.io(x); });
@@ -336,12 +338,13 @@ World restore_world(const Scenario& s, std::string_view bytes, const RobotContro
   const auto m = in.get<std::uint64_t>();
   in.require(m == static_cast<std::uint64_t>(s.robots.count), "robots (another scenario's robot count)");
   w.robots.resize(static_cast<std::size_t>(m));
+  w.controls.resize(static_cast<std::size_t>(m));
   for (int i = 0; i < static_cast<int>(m); ++i) {
-    Robot& r = w.robots[i];
-    robot_fields(a, r);
-    in.require(r.rng.set_state(in.get_string()), "a robot's generator");
-    r.controller = make ? make(i) : make_controller(s);
-    r.controller->restore(in);
+    RobotControl& c = w.controls[i];
+    robot_fields(a, w.robots[i], c.readings);
+    in.require(c.rng.set_state(in.get_string()), "a robot's generator");
+    c.controller = make ? make(i) : make_controller(s);
+    c.controller->restore(in);
   }
   a.io_vector(w.puck_x, [&](double& x) { a.io(x); });
   a.io_vector(w.puck_y, [&](double& y) { a.io(y); });
@@ -353,9 +356,10 @@ World restore_world(const Scenario& s, std::string_view bytes, const RobotContro
   grid_fields(a, w.robot_grid);
   in.require(grid_consistent(s, w.puck_grid, n), "the puck grid");
   in.require(grid_consistent(s, w.robot_grid, static_cast<std::size_t>(m)), "the robot grid");
-  for (const Robot& r : w.robots) {
+  for (std::size_t i = 0; i < w.robots.size(); ++i) {
+    const Robot& r = w.robots[i];
     in.require(r.held_puck >= -1 && r.held_puck < static_cast<int>(n), "a robot's held puck");
-    in.require(robot_plausible(r, w.derived), "a robot's state");
+    in.require(robot_plausible(r, w.controls[i].readings, w.derived), "a robot's state");
   }
   for (int h : w.puck_holder) in.require(h >= kFloor && h < static_cast<int>(m), "a puck's holder");
   for (std::size_t p = 0; p < n; ++p)  // inside the arena, as the gripper keeps them
@@ -369,6 +373,10 @@ World restore_world(const Scenario& s, std::string_view bytes, const RobotContro
   for (std::int64_t c : {w.counters.pickups, w.counters.drops, w.counters.wall_contacts, w.counters.robot_contacts})
     in.require(c >= 0 && c < kCountLimit, "a counter");
   in.require(in.at_end(), "its length (bytes after the end)");
+  // The detectors' rows are an index of the floor pucks, not state: filed afresh (their counts do not
+  // depend on the order of filing); the step's scratch sized as make_world sizes it.
+  w.puck_rows.reset(s.arena.width_m, s.arena.height_m, w.puck_x, w.puck_y, w.puck_holder);
+  size_step_scratch(w);
   if (const std::string broken = check_invariants(s, w); !broken.empty())
     throw InputError(Problem{"saved world", "", "", fmt::format("breaks an invariant: {}", broken)});
   return w;
