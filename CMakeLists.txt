@@ -47,11 +47,6 @@ if(STIGMERGY_SANITIZE)
   target_compile_options(stigmergy_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
   target_link_options(stigmergy_flags INTERFACE -fsanitize=address,undefined)
-  # Under the sanitizers' instrumentation GCC 12 finds "may be used uninitialized" in libstdc++'s own
-  # std::regex at -O1 (the sanitize preset): the Release build with -Werror keeps the warning for our code.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(stigmergy_flags INTERFACE -Wno-maybe-uninitialized)
-  endif()
 endif()
 
 if(STIGMERGY_TSAN)
