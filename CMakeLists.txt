@@ -164,6 +164,14 @@ if(STIGMERGY_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB STIGMERGY_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  if(STIGMERGY_TSAN)
+    # `make tsan` runs only the tests where threads share state (the Makefile's TSAN_TESTS): the files that
+    # hold them, and the helpers. The rest, built under ThreadSanitizer, would cost CI minutes and never run.
+    set(STIGMERGY_TEST_SOURCES tests/cli.cpp tests/test_world.cpp tests/determinism_test.cpp
+      tests/rank_runner_test.cpp tests/reproduce_cli_test.cpp tests/reproduce_resume_test.cpp
+      tests/reproduce_threads_test.cpp tests/step_threads_test.cpp tests/swarm_cli_test.cpp
+      tests/sweep_cli_test.cpp tests/sweep_shard_test.cpp)
+  endif()
   add_executable(stigmergy_tests ${STIGMERGY_TEST_SOURCES})
   target_include_directories(stigmergy_tests PRIVATE src tests)
   target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main)
