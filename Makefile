@@ -42,8 +42,12 @@ bench: build
 # Without the slow behaviour runs, the report's browser tests (their cost is the browser, not our code) and
 # the tests `make tsan` runs under ThreadSanitizer (many workers, kills and resumes: the slowest under ASan,
 # 320 s of the suite's 640); the sanitize preset leaves out the window, whose model is still tested.
+# SANITIZE_SKIP: end-to-end runs of the binary that `make test` also runs and whose code the sanitizer suite
+# still meets in other tests (reproduce, shards and their merge, a run of a sweep, the full disk's journal,
+# a second identical command): 197 s of the sanitizer suite's 744 s of test time (CI log of 721be34).
+SANITIZE_SKIP := FullDisk.ReproduceKeeps|PaperTomlGivesReproducesFiles|AnArrayOfShardsAndItsMerge|SameCommandTwice|EveryFileExistsWithItsHeader|ARunOfASweepIsExactlyStigmergyRun|AFactorTheModelNeverReads
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)'"
+	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)|$(SANITIZE_SKIP)'"
 
 # ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
 # 2 and 8 workers, killed and resumed (reproduce and sweep).
