@@ -300,18 +300,23 @@ void draw_swarm_robot(cairo_t* cr, const Scenario& s, const World& w, int i, con
   }
 }
 
+// How far a legend label of text_at()'s font at `size` advances: the keys are laid out right to left.
+double label_width(cairo_t* cr, const std::string& label, double size) {
+  cairo_save(cr);
+  cairo_set_font_size(cr, size);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, label.c_str(), &e);
+  cairo_restore(cr);
+  return e.x_advance;
+}
+
 // The key of the swarm drawing: single pucks and the cluster sizes by colour.
 void draw_swarm_key(cairo_t* cr, const Page& page, double y) {
   const double size = 12.0 * page.unit, r = 6.0 * page.unit;
   double x = page.width - page.left;
   auto key = [&](const std::string& label, Rgb fill) {
-    cairo_save(cr);
-    cairo_set_font_size(cr, size);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, label.c_str(), &e);
-    cairo_restore(cr);
-    x -= e.x_advance;
+    x -= label_width(cr, label, size);
     text_at(cr, x, y, label, size, kInk, 0.0);
     x -= r + 5.0 * page.unit;
     cairo_new_path(cr);
@@ -357,13 +362,7 @@ void draw_legend(cairo_t* cr, const Scenario& s, const Page& page) {
   const double r = 7.0 * page.unit;
   double x = page.width - page.left;
   auto key = [&](const std::string& label, Rgb fill) {
-    cairo_save(cr);
-    cairo_set_font_size(cr, size);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, label.c_str(), &e);
-    cairo_restore(cr);
-    x -= e.x_advance;
+    x -= label_width(cr, label, size);
     text_at(cr, x, y, label, size, kInk, 0.0);
     x -= r + 5.0 * page.unit;
     cairo_save(cr);
