@@ -1,11 +1,13 @@
 // The swarm scenarios end to end through the binary (issue 11): `run` writes byte-identical files for any
 // --threads, the thinning options keep the first and the last record, and every shipped swarm file loads
 // and lays out (10,000 robots and 100,000 pucks: placement is not quadratic).
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli.hpp"
 #include "stigmergy/scenario.hpp"
@@ -23,14 +25,16 @@ const std::string kScenarios = std::string(STIGMERGY_DATA_DIR) + "/scenarios/";
 
 class SwarmCli : public testing::CliTest {
  protected:
-  // `run` of a scenario for one minute on `threads` threads into {scratch}/NAME; returns its directory.
+  // `run` of a scenario for one minute (unless `extra` says otherwise) on `threads` threads into
+  // {scratch}/CONTROLLER-THREADS; returns its directory.
   fs::path run(const std::string& scenario, const std::string& controller, int threads,
-               const std::vector<std::string>& extra = {}) {
+               const std::vector<std::string>& extra) {
     const fs::path out = scratch_ / (controller + "-" + std::to_string(threads));
     std::vector<std::string> args = {"run",     "--scenario",   kScenarios + scenario, "--controller", controller,
-                                     "--seed",  "3",            "--max-minutes",       "1",            "--threads",
-                                     std::to_string(threads), "--out", out.string(), "--no-figures",
-                                     "--trajectory-period", "5", "--check-invariants"};
+                                     "--seed",  "3",            "--threads",           std::to_string(threads),
+                                     "--out",   out.string(),   "--no-figures"};
+    if (std::find(extra.begin(), extra.end(), "--max-minutes") == extra.end())
+      args.insert(args.end(), {"--max-minutes", "1"});
     args.insert(args.end(), extra.begin(), extra.end());
     const testing::CliResult r = run_cli(args, scratch_);
     EXPECT_EQ(r.status, 0) << r.err;
@@ -44,12 +48,49 @@ TEST_F(SwarmCli, RunOf200RobotsWritesTheSameFilesOnOneTwoFourAndEightThreads) {
   // The immune navigator (every stage in use); Rules 1-5 and the random walk are compared field by field in
   // process (StepThreads.*), which is cheaper.
   const std::string controller = "immune";
-  const fs::path one = run("swarm-200.toml", controller, 1);
+  const std::vector<std::string> checked = {"--trajectory-period", "5", "--check-invariants"};
+  const fs::path one = run("swarm-200.toml", controller, 1, checked);
   for (int threads : {2, 4, 8}) {
-    const fs::path many = run("swarm-200.toml", controller, threads);
+    const fs::path many = run("swarm-200.toml", controller, threads, checked);
     for (const char* name : kRunFiles)
       EXPECT_EQ(read_file(many / name), read_file(one / name)) << threads << " threads: " << name;
   }
+}
+
+TEST_F(SwarmCli, RunOf2000RobotsWritesTheSameFilesOnOneTwoFourAndEightThreads) {
+  // From 512 robots on (two chunks of kMinRobotsPerChunk, step.cpp) the move, contact and gripper stages
+  // run split, each robot's share in parallel and the shared effects in index order: at 200 robots they never
+  // do. The random walk, for the time under ThreadSanitizer: its steps use every stage but the detectors,
+  // whose counts are pure reads (ConcentrationIndex.*; StepThreads.* steps 2,000 robots of Rules 1-5 and of
+  // the immune navigator on 1, 2 and 8 threads in process).
+  // Without the trajectory (compared at 200 robots) and the invariants (SwarmRuns below), which cost most
+  // of the time under ThreadSanitizer (86 s a run with them, 31 s without).
+  // (Without a trajectory there are no puck events either: run.json's counters stand for them.)
+  const std::string controller = "random";
+  const fs::path one = run("swarm-2000.toml", controller, 1, {"--trajectory-period", "0"});
+  for (int threads : {2, 4, 8}) {
+    const fs::path many = run("swarm-2000.toml", controller, threads, {"--trajectory-period", "0"});
+    for (const char* name : {"minutes.csv", "pucks.csv", "robots.csv", "run.json"}) {
+      ASSERT_TRUE(fs::exists(one / name)) << name;
+      EXPECT_EQ(read_file(many / name), read_file(one / name)) << threads << " threads: " << name;
+    }
+  }
+  // The run did what a minute of a swarm does: thousands of pucks taken and laid, robots pushing each other.
+  const auto counters = nlohmann::json::parse(read_file(one / "run.json"));
+  EXPECT_GT(counters.at("pickups").get<int>(), 1000);
+  EXPECT_GT(counters.at("drops").get<int>(), 1000);
+  EXPECT_GT(counters.at("robot_contacts").get<int>(), 0);
+}
+
+// --check-invariants after every step of three simulated minutes of 2,000 robots of the random walk on two
+// threads (the split stages; the detectors' counts are tested on their own): pucks conserved and held once,
+// robots inside the arena and apart, every value finite. Release only: the sanitizer suites leave out
+// TwoThousand (minutes of a swarm take many minutes there), and `make tsan` runs SwarmCli, not SwarmRuns.
+class SwarmRuns : public SwarmCli {};
+TEST_F(SwarmRuns, TwoThousandRobotsKeepEveryInvariantForThreeMinutes) {
+  const fs::path out = run("swarm-2000.toml", "random", 2,
+                           {"--max-minutes", "3", "--check-invariants", "--trajectory-period", "0"});
+  EXPECT_EQ(count_lines(out / "minutes.csv"), 1 + 4);  // the header, minutes 0 to 3
 }
 
 TEST_F(SwarmCli, ThinnedOutputsKeepTheFirstAndTheLastRecord) {
