@@ -342,6 +342,7 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
   for_robots(threads, w, kMinRobotsPerChunk, [&](int, int begin, int end) {
     for (int i = begin; i < end; ++i) {
       Robot& r = w.robots[i];
+      forget_strayed_clearance(w, r);  // before any puck is laid in this stage (lay_puck)
       t.scoop[i] = -1;
       t.closes[i] = 0;
       if (r.backup_steps_left > 0) continue;
@@ -467,6 +468,7 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
 // Rule 1 and Rule 2 (as operate_grippers below), each robot asking and acting in its turn.
 [[gnu::flatten]] void operate_grippers_serially(const Scenario& s, World& w) {
   const int m = static_cast<int>(w.robots.size());
+  for (Robot& r : w.robots) forget_strayed_clearance(w, r);  // before any puck is laid (lay_puck)
   for (int i = 0; i < m; ++i) {
     Robot& r = w.robots[i];
     if (r.backup_steps_left > 0) continue;

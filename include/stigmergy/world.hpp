@@ -26,8 +26,9 @@ struct CellGrid {
   std::vector<int> head;  // per cell: first item or -1
   std::vector<int> next;  // per item: next item in its cell or -1
   std::vector<int> cell_of;  // per item: its cell or -1 when absent
-  // Counts insert(), clear() and reset() calls, never goes back: a cached "no item near here" holds only
-  // while it is unchanged.
+  // Counts reset(), clear() and update() calls (wholesale changes, items moved), never goes back: a cached
+  // "no item near here" holds only while it is unchanged. insert() leaves it: whoever adds an item tells the
+  // caches near it (lay_puck: the gripper clearances within a puck cell of the puck laid).
   std::uint64_t insertions = 0;
 
   void reset(double width_m, double height_m, double cell_m, int items);
@@ -136,7 +137,10 @@ struct Derived {
 
 // How far the nearest floor puck was from a robot's scoop centre, when last measured (sense/gripper_clearance):
 // while the scoop centre stays within the slack of where it was measured, and no puck has been laid on the
-// floor since, Rules 1 and 2 cannot fire and their puck queries are skipped (issue 2: speed).
+// floor near it since, Rules 1 and 2 cannot fire and their puck queries are skipped (issue 2: speed). A
+// slack never exceeds the puck cell (the reach of the measurement), so a puck laid farther than that from
+// the measured centre leaves the clearance as it is (issue 11: at 10,000 robots a puck is laid somewhere at
+// almost every step).
 struct GripperClearance {
   double x_m = 0.0, y_m = 0.0;           // the scoop centre at the measurement
   double scoop_slack2 = -1.0;            // squared distance the centre may move with no puck in the scoop

@@ -36,6 +36,14 @@ bool still_clear(const World& w, const GripperClearance& c, double slack2, doubl
 
 }  // namespace
 
+void forget_strayed_clearance(const World& w, Robot& r) {
+  GripperClearance& c = r.gripper_clearance;
+  double gx = 0.0, gy = 0.0;
+  gripper_point(w.derived, r, gx, gy);
+  const double dx = gx - c.x_m, dy = gy - c.y_m, cell = w.derived.puck_cell_m;
+  if (!(dx * dx + dy * dy < cell * cell)) c.scoop_slack2 = c.microswitch_slack2 = -1.0;
+}
+
 int scoop_through_clearance(const Scenario&, World& w, int robot) {
   Robot& r = w.robots[robot];
   double gx = 0.0, gy = 0.0;

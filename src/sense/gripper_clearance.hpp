@@ -1,8 +1,8 @@
 // Rules 1 and 2 at every physics step (SPEC 3), without a puck query while neither can fire (issue 2: speed).
 // Between two steps a scoop centre moves by about a millimetre, and the floor pucks only change when one is
-// taken (which cannot bring a puck nearer) or laid down (puck_grid.insertions changes). So one measurement of
-// the nearest floor puck tells for many steps that the scoop is empty and the microswitch open, exactly:
-// both answers are those of puck_in_scoop and microswitch.
+// taken (which cannot bring a puck nearer) or laid down (lay_puck forgets the clearances near it). So one
+// measurement of the nearest floor puck tells for many steps that the scoop is empty and the microswitch
+// open, exactly: both answers are those of puck_in_scoop and microswitch.
 #pragma once
 
 #include "stigmergy/world.hpp"
@@ -16,6 +16,12 @@ struct NearestPuck {
 
 // The floor puck nearest to (x, y) within reach_m of it; equal distances go to the lowest index.
 NearestPuck nearest_floor_puck(const World& w, double x_m, double y_m, double reach_m);
+
+// Forgets the robot's clearance if its scoop centre now lies a puck cell or more from where it was measured
+// (no slack reaches that far, so no query is lost). Called for every robot at the start of each gripper
+// stage: every clearance in use then has its centre within a puck cell of its robot's scoop centre, which
+// lay_puck relies on to find the clearances that a puck laid down breaks.
+void forget_strayed_clearance(const World& w, Robot& r);
 
 // Rule 1's question: puck_in_scoop(s, w, robot), asked through the robot's clearance.
 int scoop_through_clearance(const Scenario& s, World& w, int robot);

@@ -21,7 +21,6 @@ void CellGrid::insert(int item, double x_m, double y_m) {
   next[item] = head[c];
   head[c] = item;
   cell_of[item] = c;
-  ++insertions;
 }
 
 void CellGrid::remove(int item) {

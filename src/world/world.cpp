@@ -77,11 +77,35 @@ void take_puck(World& w, int puck, int robot) {
   w.puck_holder[puck] = robot;
 }
 
+namespace {
+
+// Rounding margin on a clearance (as in sense/gripper_clearance.cpp): distances carry errors near 1e-16 m.
+constexpr double kClearanceRounding_m = 1e-9;
+
+// A puck laid at (x, y) breaks the gripper clearance of every robot whose measured scoop centre lies within
+// a puck cell of it (a clearance reaches no farther) and no other. Every clearance still in use has its
+// centre within a puck cell of the robot's scoop centre (forget_strayed_clearance, at the start of each
+// gripper stage, in which robots do not move), so those robots stand within a puck cell and a scoop reach
+// more of (x, y); the robot grid is current in the gripper stage.
+void forget_clearances_near(World& w, double x_m, double y_m) {
+  const Derived& d = w.derived;
+  const double reach = d.puck_cell_m + kClearanceRounding_m;
+  w.robot_grid.for_each_near(x_m, y_m, reach + d.puck_cell_m + d.scoop_reach_m + kClearanceRounding_m, [&](int j) {
+    GripperClearance& c = w.robots[j].gripper_clearance;
+    const double dx = c.x_m - x_m, dy = c.y_m - y_m;
+    if (dx * dx + dy * dy <= reach * reach) c.scoop_slack2 = c.microswitch_slack2 = -1.0;
+    return true;
+  });
+}
+
+}  // namespace
+
 void lay_puck(World& w, int puck, double x_m, double y_m) {
   w.puck_x[puck] = x_m;
   w.puck_y[puck] = y_m;
   w.puck_holder[puck] = kFloor;
   w.puck_grid.insert(puck, x_m, y_m);
+  forget_clearances_near(w, x_m, y_m);
   if (!w.puck_rows.insert(puck, x_m, y_m)) w.puck_rows.refile(w.puck_x, w.puck_y, w.puck_holder);
 }
 
