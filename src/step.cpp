@@ -468,7 +468,10 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
 // Rule 1 and Rule 2 (as operate_grippers below), each robot asking and acting in its turn.
 [[gnu::flatten]] void operate_grippers_serially(const Scenario& s, World& w) {
   const int m = static_cast<int>(w.robots.size());
-  for (Robot& r : w.robots) forget_strayed_clearance(w, r);  // before any puck is laid (lay_puck)
+  // Before the stage's first drop (lay_puck), every strayed clearance forgotten: the robots have not moved
+  // since the stage began, so this is as if done at its start, and a step without a drop (nearly every step
+  // at the paper's scale) pays nothing for it.
+  bool strays_forgotten = false;
   for (int i = 0; i < m; ++i) {
     Robot& r = w.robots[i];
     if (r.backup_steps_left > 0) continue;
@@ -481,6 +484,10 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
     } else if (r.command.drop_allowed && microswitch_through_clearance(s, w, i)) {
       const int p = r.held_puck;
       puck_at_gripper(s, w, r, w.puck_x[p], w.puck_y[p]);
+      if (!strays_forgotten) {
+        for (Robot& q : w.robots) forget_strayed_clearance(w, q);
+        strays_forgotten = true;
+      }
       lay_puck(w, p, w.puck_x[p], w.puck_y[p]);
       r.held_puck = -1;
       ++w.counters.drops;

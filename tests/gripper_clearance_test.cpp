@@ -58,32 +58,46 @@ TEST(GripperClearance, APuckLaidFarAwayKeepsItAndOneLaidInTheScoopBreaksIt) {
 }
 
 // Robot `i` measures its clearance, is carried off more than a puck cell and backs up there (unasked, as in
-// Rule 2's back-up) through one step; a puck is laid where its scoop was; it is put back. The gripper stage
-// must have forgotten the strayed clearance: the lay looks for the clearances it breaks near the robots'
-// present positions, and would not have found this one.
-void expect_a_strayed_clearance_forgotten(const Scenario& s, World& w, StepThreads& threads, int i) {
-  ASSERT_EQ(scoop_through_clearance(s, w, i), puck_in_scoop(s, w, i));
-  Robot& r = w.robots[i];
-  ASSERT_GT(r.gripper_clearance.scoop_slack2, 0.0) << "the test needs a robot with no puck near its scoop";
-  const Robot before = r;
+// Rule 2's back-up). Robot `j`, put where `i` was and holding puck 0 with puck 1 against it, drops it in
+// the step, where `i`'s scoop was. Then `i` is put back. The gripper stage must have forgotten the strayed
+// clearance before the drop: the drop looks for the clearances it breaks near the robots' present
+// positions, and would not have found this one.
+void expect_a_strayed_clearance_forgotten(const Scenario& s, World& w, StepThreads& threads, int i, int j) {
+  const double rp = s.pucks.radius_m;
+  Robot& a = w.robots[i];
+  Robot& b = w.robots[j];
+  const Robot before = a;
   double gx = 0.0, gy = 0.0;
-  gripper_point(w.derived, r, gx, gy);
-  r.x_m += r.x_m > 0.5 * s.arena.width_m ? -0.3 : 0.3;
-  w.robot_grid.update(i, r.x_m, r.y_m);
-  r.backup_steps_left = 50;
-  r.command.motion = Motion::kReverse;
+  gripper_point(w.derived, a, gx, gy);
+  // Puck 1 ahead of the scoop, where it will touch the puck that j carries there; puck 0 to j.
+  move_floor_puck(w, 1, gx + (2.0 * rp + 0.5 * s.gripper.microswitch_tolerance_m) * a.cos_theta,
+                  gy + (2.0 * rp + 0.5 * s.gripper.microswitch_tolerance_m) * a.sin_theta);
+  ASSERT_EQ(scoop_through_clearance(s, w, i), -1);
+  ASSERT_GT(a.gripper_clearance.scoop_slack2, 0.0) << "the test needs a clearance in use";
+  a.x_m += a.x_m > 0.5 * s.arena.width_m ? -0.3 : 0.3;
+  w.robot_grid.update(i, a.x_m, a.y_m);
+  a.backup_steps_left = 50;
+  a.command.motion = Motion::kReverse;
+  b.x_m = before.x_m;
+  b.y_m = before.y_m;
+  b.theta_rad = before.theta_rad;
+  b.cos_theta = before.cos_theta;
+  b.sin_theta = before.sin_theta;
+  b.backup_steps_left = 0;
+  w.robot_grid.update(j, b.x_m, b.y_m);
+  take_puck(w, 0, j);
+  b.held_puck = 0;
+  const std::int64_t drops = w.counters.drops;
   step(s, w, threads);
-  EXPECT_LT(r.gripper_clearance.scoop_slack2, 0.0);
-  ASSERT_EQ(w.puck_holder[0], kFloor);  // the one puck, far away: picked up by hand and laid there
-  take_puck(w, 0, i == 0 ? 1 : 0);
-  lay_puck(w, 0, gx, gy);
-  r.x_m = before.x_m;
-  r.y_m = before.y_m;
-  r.theta_rad = before.theta_rad;
-  r.cos_theta = before.cos_theta;
-  r.sin_theta = before.sin_theta;
-  r.backup_steps_left = 0;
-  w.robot_grid.update(i, r.x_m, r.y_m);
+  ASSERT_EQ(w.counters.drops, drops + 1) << "robot j must drop its puck in the step";
+  ASSERT_EQ(w.puck_holder[0], kFloor);
+  a.x_m = before.x_m;
+  a.y_m = before.y_m;
+  a.theta_rad = before.theta_rad;
+  a.cos_theta = before.cos_theta;
+  a.sin_theta = before.sin_theta;
+  a.backup_steps_left = 0;
+  w.robot_grid.update(i, a.x_m, a.y_m);
   EXPECT_EQ(puck_in_scoop(s, w, i), 0);
   EXPECT_EQ(scoop_through_clearance(s, w, i), 0);
 }
@@ -91,21 +105,26 @@ void expect_a_strayed_clearance_forgotten(const Scenario& s, World& w, StepThrea
 TEST(GripperClearance, ARobotThatStraysForgetsItsClearanceSoAPuckLaidBehindItIsFound) {
   {  // one pass per robot (the paper's two robots)
     TwoRobots t;
+    t.s.pucks.count = 2;
+    t.w = make_world(t.s, 1);
+    t.w.puck_x = {0.45, 0.5};
+    t.w.puck_y = {0.8, 0.8};
+    file_floor_pucks(t.s, t.w);
     StepThreads one(1);
-    expect_a_strayed_clearance_forgotten(t.s, t.w, one, 0);
+    expect_a_strayed_clearance_forgotten(t.s, t.w, one, 0, 1);
   }
   {  // the split stages: 1,100 robots (more than two chunks) on two threads, in a 30 m arena
     Scenario s = paper_scenario();
     s.robots.count = 1100;
-    s.pucks.count = 1;
+    s.pucks.count = 2;
     s.arena.width_m = s.arena.height_m = 30.0;
     validate(s);
     World w = make_world(s, 5);
-    w.puck_x[0] = 15.0;
-    w.puck_y[0] = 29.0;
+    w.puck_x = {15.0, 16.0};
+    w.puck_y = {29.0, 29.0};
     file_floor_pucks(s, w);
     StepThreads two(2);
-    expect_a_strayed_clearance_forgotten(s, w, two, 7);
+    expect_a_strayed_clearance_forgotten(s, w, two, 7, 8);
   }
   // A robot that has moved less than a puck cell keeps its clearance (the slack decides).
   TwoRobots u;

@@ -18,9 +18,9 @@ struct NearestPuck {
 NearestPuck nearest_floor_puck(const World& w, double x_m, double y_m, double reach_m);
 
 // Forgets the robot's clearance if its scoop centre now lies a puck cell or more from where it was measured
-// (no slack reaches that far, so no query is lost). Called for every robot at the start of each gripper
-// stage: every clearance in use then has its centre within a puck cell of its robot's scoop centre, which
-// lay_puck relies on to find the clearances that a puck laid down breaks.
+// (no slack reaches that far, so no query is lost). Called for every robot in each gripper stage before its
+// first drop (the robots do not move within the stage): every clearance in use then has its centre within a
+// puck cell of its robot's scoop centre, which lay_puck relies on to find the clearances a puck laid breaks.
 void forget_strayed_clearance(const World& w, Robot& r);
 
 // Rule 1's question: puck_in_scoop(s, w, robot), asked through the robot's clearance.

@@ -84,9 +84,9 @@ constexpr double kClearanceRounding_m = 1e-9;
 
 // A puck laid at (x, y) breaks the gripper clearance of every robot whose measured scoop centre lies within
 // a puck cell of it (a clearance reaches no farther) and no other. Every clearance still in use has its
-// centre within a puck cell of the robot's scoop centre (forget_strayed_clearance, at the start of each
-// gripper stage, in which robots do not move), so those robots stand within a puck cell and a scoop reach
-// more of (x, y); the robot grid is current in the gripper stage.
+// centre within a puck cell of the robot's scoop centre (forget_strayed_clearance, for every robot before the
+// gripper stage's first drop; robots do not move within the stage), so those robots stand within a puck cell
+// and a scoop reach more of (x, y); the robot grid is current in the gripper stage.
 void forget_clearances_near(World& w, double x_m, double y_m) {
   const Derived& d = w.derived;
   const double reach = d.puck_cell_m + kClearanceRounding_m;
