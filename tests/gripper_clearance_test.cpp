@@ -57,6 +57,18 @@ TEST(GripperClearance, APuckLaidFarAwayKeepsItAndOneLaidInTheScoopBreaksIt) {
   EXPECT_EQ(puck_in_scoop(t.s, t.w, 0), 0);
 }
 
+// Puts robot i at the pose of `pose`, not backing up, and refiles it.
+void put_at(World& w, int i, const Robot& pose) {
+  Robot& r = w.robots[i];
+  r.x_m = pose.x_m;
+  r.y_m = pose.y_m;
+  r.theta_rad = pose.theta_rad;
+  r.cos_theta = pose.cos_theta;
+  r.sin_theta = pose.sin_theta;
+  r.backup_steps_left = 0;
+  w.robot_grid.update(i, r.x_m, r.y_m);
+}
+
 // Robot `i` measures its clearance, is carried off more than a puck cell and backs up there (unasked, as in
 // Rule 2's back-up). Robot `j`, put where `i` was and holding puck 0 with puck 1 against it, drops it in
 // the step, where `i`'s scoop was. Then `i` is put back. The gripper stage must have forgotten the strayed
@@ -78,26 +90,14 @@ void expect_a_strayed_clearance_forgotten(const Scenario& s, World& w, StepThrea
   w.robot_grid.update(i, a.x_m, a.y_m);
   a.backup_steps_left = 50;
   a.command.motion = Motion::kReverse;
-  b.x_m = before.x_m;
-  b.y_m = before.y_m;
-  b.theta_rad = before.theta_rad;
-  b.cos_theta = before.cos_theta;
-  b.sin_theta = before.sin_theta;
-  b.backup_steps_left = 0;
-  w.robot_grid.update(j, b.x_m, b.y_m);
+  put_at(w, j, before);
   take_puck(w, 0, j);
   b.held_puck = 0;
   const std::int64_t drops = w.counters.drops;
   step(s, w, threads);
   ASSERT_EQ(w.counters.drops, drops + 1) << "robot j must drop its puck in the step";
   ASSERT_EQ(w.puck_holder[0], kFloor);
-  a.x_m = before.x_m;
-  a.y_m = before.y_m;
-  a.theta_rad = before.theta_rad;
-  a.cos_theta = before.cos_theta;
-  a.sin_theta = before.sin_theta;
-  a.backup_steps_left = 0;
-  w.robot_grid.update(i, a.x_m, a.y_m);
+  put_at(w, i, before);
   EXPECT_EQ(puck_in_scoop(s, w, i), 0);
   EXPECT_EQ(scoop_through_clearance(s, w, i), 0);
 }
