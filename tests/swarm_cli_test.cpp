@@ -63,19 +63,21 @@ TEST_F(SwarmCli, RunOf2000RobotsWritesTheSameFilesOnOneTwoFourAndEightThreads) {
   // do. The random walk, for the time under ThreadSanitizer: its steps use every stage but the detectors,
   // whose counts are pure reads (ConcentrationIndex.*; StepThreads.* steps 2,000 robots of Rules 1-5 and of
   // the immune navigator on 1, 2 and 8 threads in process).
-  // Without the trajectory (compared at 200 robots) and the invariants (SwarmRuns below), which cost most
-  // of the time under ThreadSanitizer (86 s a run with them, 31 s without).
-  // (Without a trajectory there are no puck events either: run.json's counters stand for them.)
+  // For the time under ThreadSanitizer: without the trajectory (compared at 200 robots) and the invariants
+  // (SwarmRuns below), and over 20 simulated seconds (records every 20 s: 2,000 steps, a few thousand pick-ups
+  // and drops), about 7 s a run there instead of 86. (Without a trajectory there are no puck events either:
+  // run.json's counters stand for them.)
   const std::string controller = "random";
-  const fs::path one = run("swarm-2000.toml", controller, 1, {"--trajectory-period", "0"});
+  const std::vector<std::string> short_run = {"--trajectory-period", "0", "--set", "measure.record_period_s=20"};
+  const fs::path one = run("swarm-2000.toml", controller, 1, short_run);
   for (int threads : {2, 4, 8}) {
-    const fs::path many = run("swarm-2000.toml", controller, threads, {"--trajectory-period", "0"});
+    const fs::path many = run("swarm-2000.toml", controller, threads, short_run);
     for (const char* name : {"minutes.csv", "pucks.csv", "robots.csv", "run.json"}) {
       ASSERT_TRUE(fs::exists(one / name)) << name;
       EXPECT_EQ(read_file(many / name), read_file(one / name)) << threads << " threads: " << name;
     }
   }
-  // The run did what a minute of a swarm does: thousands of pucks taken and laid, robots pushing each other.
+  // The run did what a swarm does: thousands of pucks taken and laid, robots pushing each other.
   const auto counters = nlohmann::json::parse(read_file(one / "run.json"));
   EXPECT_GT(counters.at("pickups").get<int>(), 1000);
   EXPECT_GT(counters.at("drops").get<int>(), 1000);
