@@ -88,6 +88,9 @@ target_link_libraries(stigmergy_core PUBLIC stigmergy_flags fmt::fmt nlohmann_js
   PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STIGMERGY_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# The concentration detectors' loops carry `#pragma omp simd reduction`: -fopenmp-simd honours those pragmas
+# only (no OpenMP runtime, no threads), so that GCC vectorises a count it leaves scalar otherwise (issue 11).
+set_source_files_properties(src/sense/concentration_detectors.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
 # dlopen of the MPI plugin (in libc since glibc 2.34; named for older ones).
 target_link_libraries(stigmergy_core PRIVATE ${CMAKE_DL_LIBS})
 

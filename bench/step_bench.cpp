@@ -82,14 +82,15 @@ BENCHMARK(BM_ConcentrationDetectors);
 // Eq. 1 for every robot of a scaled world (the paper's densities at state.range(0) robots), through the puck
 // rows and by the reference loop over every puck: per decision, the first grows with the square root of the
 // pucks, the second with the pucks (issue 11).
-void concentration_scaled(benchmark::State& state, bool indexed) {
+void concentration_scaled(benchmark::State& state, bool indexed, Vectors v = Vectors::kBest) {
   // Warmed up by the random walk, which senses no concentration: only the loop below counts.
   const Scenario s = scale_to_robots(paper_with("random"), static_cast<int>(state.range(0)));
   const World w = warm_world(s);
   const int m = s.robots.count;
   int i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(indexed ? concentration_counts_indexed(w, i) : concentration_counts_brute_force(w, i));
+    benchmark::DoNotOptimize(indexed ? concentration_counts_indexed(w, i, v)
+                                     : concentration_counts_brute_force(w, i, v));
     i = i + 1 == m ? 0 : i + 1;
   }
   state.counters["pucks"] = s.pucks.count;
@@ -98,6 +99,13 @@ void BM_ConcentrationIndexed(benchmark::State& state) { concentration_scaled(sta
 void BM_ConcentrationBruteForce(benchmark::State& state) { concentration_scaled(state, false); }
 BENCHMARK(BM_ConcentrationIndexed)->Arg(2)->Arg(20)->Arg(200)->Arg(2000)->Arg(4082);
 BENCHMARK(BM_ConcentrationBruteForce)->Arg(2)->Arg(20)->Arg(200)->Arg(2000);
+// The same on the build's default instructions, without AVX2 (the same counts).
+void BM_ConcentrationIndexedGeneric(benchmark::State& state) { concentration_scaled(state, true, Vectors::kGeneric); }
+void BM_ConcentrationBruteForceGeneric(benchmark::State& state) {
+  concentration_scaled(state, false, Vectors::kGeneric);
+}
+BENCHMARK(BM_ConcentrationIndexedGeneric)->Arg(200)->Arg(4082);
+BENCHMARK(BM_ConcentrationBruteForceGeneric)->Arg(2);
 
 // What the gripper stage asks every physics step of each robot: the scoop, and the microswitch.
 void BM_ScoopAndMicroswitch(benchmark::State& state) {

@@ -22,14 +22,19 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Every robot's counts, both ways; returns how many robot-sectors were compared.
+// Every robot's counts, both ways, each on the widest vectors the processor has and on the default ones;
+// returns how many robot-sectors were compared.
 int expect_same_counts(const World& w, const std::string& what) {
   int compared = 0;
   for (int i = 0; i < static_cast<int>(w.robots.size()); ++i) {
-    const SectorCounts reference = concentration_counts_brute_force(w, i);
-    const SectorCounts indexed = concentration_counts_indexed(w, i);
-    EXPECT_EQ(indexed, reference) << what << ", robot " << i << " at (" << w.robots[i].x_m << ", "
-                                  << w.robots[i].y_m << ") heading " << w.robots[i].theta_rad;
+    const SectorCounts reference = concentration_counts_brute_force(w, i, Vectors::kGeneric);
+    const auto where = [&] {
+      return what + ", robot " + std::to_string(i) + " at (" + std::to_string(w.robots[i].x_m) + ", " +
+             std::to_string(w.robots[i].y_m) + ") heading " + std::to_string(w.robots[i].theta_rad);
+    };
+    EXPECT_EQ(concentration_counts_brute_force(w, i, Vectors::kBest), reference) << where() << ", best vectors";
+    EXPECT_EQ(concentration_counts_indexed(w, i, Vectors::kGeneric), reference) << where() << ", indexed";
+    EXPECT_EQ(concentration_counts_indexed(w, i, Vectors::kBest), reference) << where() << ", indexed, best vectors";
     compared += kSectors;
   }
   return compared;

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "sense/sectors.hpp"
@@ -42,20 +43,30 @@ constexpr double kApexGap = 1e-6;
 constexpr double kMinSinSpan = 1e-4;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// GCC and Clang compile a function for another instruction set by an attribute, on x86-64.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define STIGMERGY_HAS_AVX2_TARGET 1
+#else
+#define STIGMERGY_HAS_AVX2_TARGET 0
+#endif
+
 struct Box {
   double cx, cy;        // the apex
   double max_px;        // the largest |x - cx| of any filed puck
 };
 
 // Floor pucks in slots [a, b) inside sector (lo, hi): exactly the reference predicate.
-int count_in_sector(const PuckRows& g, int a, int b, double lo_x, double lo_y, double hi_x, double hi_y, double cx,
-                    double cy) {
-  int n = 0;
+[[gnu::always_inline]] inline int count_in_sector(const PuckRows& g, int a, int b, double lo_x, double lo_y,
+                                                  double hi_x, double hi_y, double cx, double cy) {
+  const double* const xs = g.x.data();
+  const double* const ys = g.y.data();
+  std::int64_t n = 0;
+#pragma omp simd reduction(+ : n)
   for (int q = a; q < b; ++q) {
-    const double px = g.x[q] - cx, py = g.y[q] - cy;
-    n += (cross(lo_x, lo_y, px, py) >= 0.0) & (cross(px, py, hi_x, hi_y) > 0.0);
+    const double px = xs[q] - cx, py = ys[q] - cy;
+    n += (cross(lo_x, lo_y, px, py) >= 0.0) & (cross(px, py, hi_x, hi_y) > 0.0) ? 1 : 0;
   }
-  return n;
+  return static_cast<int>(n);
 }
 
 double row_bottom(const PuckRows& g, int r) { return g.row_edge[r]; }
@@ -70,11 +81,12 @@ int pucks_in_rows(const PuckRows& g, int first, int last) {  // rows first..last
 // In row r the line runs from x = cx + k dy to cx + k dy' over the row's height (dy, dy' its bottom and top
 // relative to the apex). A puck left of that range by mu lies on the line's left by at least kMargin if u
 // points up (on its right if u points down), a puck right of it by mu on the other side, so the reference
-// predicate agrees with its side. The row is sorted by x: the pucks before the range are counted by their
-// number, those after it likewise, and only those within it are tested, found from the cell where the range
-// starts. Going away from the apex the line moves towards u_x: once past the box it stays past it.
+// predicate agrees with its side. The row is sorted by x in column order: the pucks of the cells before the
+// range's first cell are counted by their number, those of the cells after its last likewise, and every puck
+// of the cells it touches is tested. Going away from the apex the line moves towards u_x: once past the box
+// it stays past it.
 template <bool kUp>
-int walk_rows(const PuckRows& g, const Box& b, double ux, double uy, int first) {
+[[gnu::always_inline]] inline int walk_rows(const PuckRows& g, const Box& b, double ux, double uy, int first) {
   const double k = ux / uy, mu = kMargin / std::abs(uy);
   const double inv = g.inv_cell, last_col = g.cols - 1.0;
   const double x_left = b.cx - mu, x_right = b.cx + mu, cx = b.cx, cy = b.cy;
@@ -101,18 +113,21 @@ int walk_rows(const PuckRows& g, const Box& b, double ux, double uy, int first) 
       if (!kUp) sum += row[cols] - row[0];
       continue;
     }
-    int q = row[static_cast<int>(std::min(std::max(xa * inv, 0.0), last_col))];
-    const int end = row[cols];
-    while (q < end && xs[q] < xa) ++q;
-    int left = 0, after = q;
-    for (; after < end && xs[after] <= xb; ++after) left += cross(ux, uy, xs[after] - cx, ys[after] - cy) >= 0.0;
-    // Up, the closed left is the side of smaller x: the pucks before q; down, those after the tested ones.
-    sum += left + (kUp ? q - row[0] : end - after);
+    // Every puck of the cells that [xa, xb] touches is tested: a counted loop without a data-dependent exit,
+    // which the compiler vectorises, is faster than finding the range's ends puck by puck (issue 11).
+    const int first_slot = row[static_cast<int>(std::min(std::max(xa * inv, 0.0), last_col))];
+    const int end_slot = row[static_cast<int>(std::min(std::max(xb * inv, 0.0), last_col)) + 1];
+    std::int64_t left = 0;  // 64 bits wide like the doubles, so that the tests and the count share vectors
+#pragma omp simd reduction(+ : left)
+    for (int q = first_slot; q < end_slot; ++q) left += cross(ux, uy, xs[q] - cx, ys[q] - cy) >= 0.0 ? 1 : 0;
+    // Up, the closed left is the side of smaller x: the pucks before the tested ones; down, those after.
+    sum += static_cast<int>(left) + (kUp ? first_slot - row[0] : row[cols] - end_slot);
   }
   return sum;
 }
 
-int walk_edge(const PuckRows& g, const Box& b, double ux, double uy, int zone_bottom, int zone_top) {
+[[gnu::always_inline]] inline int walk_edge(const PuckRows& g, const Box& b, double ux, double uy, int zone_bottom,
+                                            int zone_top) {
   const bool up = uy > 0.0;
   const int first = up ? zone_top + 1 : zone_bottom - 1;
   if (first < 0 || first >= g.rows) return 0;
@@ -132,7 +147,8 @@ struct Span {
 
 // Where in row slab [dy0, dy1] (relative to the apex) a * p_y + b * p_x >= m holds for every p_y ("sure"),
 // and where > -m holds for some p_y ("possible"); each an x interval, intersected into `sure` and `possible`.
-void constrain(double a, double bx, double dy0, double dy1, const Box& box, Span& sure, Span& possible) {
+[[gnu::always_inline]] inline void constrain(double a, double bx, double dy0, double dy1, const Box& box, Span& sure,
+                                             Span& possible) {
   const double amin = std::min(a * dy0, a * dy1), amax = std::max(a * dy0, a * dy1);
   const double slack = std::abs(bx) * box.max_px;
   if (slack <= kMargin) {  // independent of x within the box, up to slack
@@ -151,7 +167,8 @@ void constrain(double a, double bx, double dy0, double dy1, const Box& box, Span
 }
 
 // The floor pucks of row r inside sector (lo, hi): the cells wholly inside counted at once, the rest tested.
-int sector_in_row(const PuckRows& g, const Box& b, int r, double lo_x, double lo_y, double hi_x, double hi_y) {
+[[gnu::always_inline]] inline int sector_in_row(const PuckRows& g, const Box& b, int r, double lo_x, double lo_y,
+                                                double hi_x, double hi_y) {
   const double dy0 = row_bottom(g, r) - b.cy, dy1 = row_top(g, r) - b.cy;
   Span sure, possible;
   constrain(lo_x, -lo_y, dy0, dy1, b, sure, possible);  // cross(lo, p) = lo_x p_y - lo_y p_x >= 0
@@ -170,9 +187,7 @@ int sector_in_row(const PuckRows& g, const Box& b, int r, double lo_x, double lo
   return g.start(r, ib + 1) - g.start(r, ia) + test(pa, ia - 1) + test(ib + 1, pb);
 }
 
-}  // namespace
-
-SectorCounts concentration_counts_brute_force(const World& w, int robot) {
+[[gnu::always_inline]] inline SectorCounts brute_force_counts(const World& w, int robot) {
   const Robot& r = w.robots[robot];
   const SectorEdges e = sector_edges(w.derived, r);
   const int n = static_cast<int>(w.puck_x.size());
@@ -195,7 +210,7 @@ SectorCounts concentration_counts_brute_force(const World& w, int robot) {
   return N;
 }
 
-SectorCounts concentration_counts_indexed(const World& w, int robot) {
+[[gnu::always_inline]] inline SectorCounts indexed_counts(const World& w, int robot) {
   const Robot& r = w.robots[robot];
   const Derived& d = w.derived;
   const PuckRows& g = w.puck_rows;
@@ -236,10 +251,46 @@ SectorCounts concentration_counts_indexed(const World& w, int robot) {
   return N;
 }
 
+// Both ways compiled twice: for any x86-64 and for AVX2 (four doubles a vector instead of two), the body
+// inlined into each. Each test is an IEEE subtraction, product and comparison, exact whatever the vector
+// width, and the counts are integers, so both give the same bits (ConcentrationIndex compares them). AVX2 is
+// used when the processor has it: 1.4x faster at 100,000 pucks, 1.6x at the paper's 49 (BM_ConcentrationIndexed
+// and BM_ConcentrationBruteForce against their Generic twins, Release).
+SectorCounts brute_force_generic(const World& w, int robot) { return brute_force_counts(w, robot); }
+SectorCounts indexed_generic(const World& w, int robot) { return indexed_counts(w, robot); }
+#if STIGMERGY_HAS_AVX2_TARGET
+[[gnu::target("avx2")]] SectorCounts brute_force_avx2(const World& w, int robot) {
+  return brute_force_counts(w, robot);
+}
+[[gnu::target("avx2")]] SectorCounts indexed_avx2(const World& w, int robot) { return indexed_counts(w, robot); }
+bool use_avx2(Vectors v) {
+  static const bool has_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  return v == Vectors::kBest && has_avx2;
+}
+#endif
+
+}  // namespace
+
+SectorCounts concentration_counts_brute_force(const World& w, int robot, Vectors v) {
+#if STIGMERGY_HAS_AVX2_TARGET
+  if (use_avx2(v)) return brute_force_avx2(w, robot);
+#endif
+  (void)v;
+  return brute_force_generic(w, robot);
+}
+
+SectorCounts concentration_counts_indexed(const World& w, int robot, Vectors v) {
+#if STIGMERGY_HAS_AVX2_TARGET
+  if (use_avx2(v)) return indexed_avx2(w, robot);
+#endif
+  (void)v;
+  return indexed_generic(w, robot);
+}
+
 // Below this many pucks the loop over every puck is the faster of the two, and both give the same counts
-// (BM_ConcentrationIndexed vs BM_ConcentrationBruteForce, RelWithDebInfo: 202 vs 157 ns at the paper's 49
-// pucks, 384 vs 1,402 ns at 490).
-constexpr std::size_t kIndexedFromPucks = 80;
+// (BM_ConcentrationIndexed vs BM_ConcentrationBruteForce, Release, AVX2: 162 vs 97 ns at the paper's 49
+// pucks, 177 vs 183 ns at 98, 266 vs 827 ns at 490).
+constexpr std::size_t kIndexedFromPucks = 100;
 
 std::array<double, kSectors> concentration_detectors(const Scenario& s, const World& w, int robot) {
   const SectorCounts N = w.puck_x.size() < kIndexedFromPucks ? concentration_counts_brute_force(w, robot)
