@@ -121,7 +121,10 @@ template <bool kUp>
 #pragma omp simd reduction(+ : left)
     for (int q = first_slot; q < end_slot; ++q) left += cross(ux, uy, xs[q] - cx, ys[q] - cy) >= 0.0 ? 1 : 0;
     // Up, the closed left is the side of smaller x: the pucks before the tested ones; down, those after.
-    sum += static_cast<int>(left) + (kUp ? first_slot - row[0] : row[cols] - end_slot);
+    // The row's ends from the short per-row arrays, which stay in cache, rather than from its cells.
+    const int row_first = g.row_begin[r];
+    sum += static_cast<int>(left) +
+           (kUp ? first_slot - row_first : row_first + (g.rows_below[r + 1] - g.rows_below[r]) - end_slot);
   }
   return sum;
 }
@@ -180,7 +183,8 @@ struct Span {
   if (sure.lo > sure.hi) ia = g.cols, ib = -1;
   ia = std::max(ia, pa);
   ib = std::min(ib, pb);
-  auto test = [&](int c0, int c1) {
+  // Cells c0..c1 of the row, tested: always inlined, so that the AVX2 build has its own (issue 11).
+  const auto test = [&](int c0, int c1) __attribute__((always_inline)) {
     return c0 > c1 ? 0 : count_in_sector(g, g.start(r, c0), g.start(r, c1 + 1), lo_x, lo_y, hi_x, hi_y, b.cx, b.cy);
   };
   if (ia > ib) return test(pa, pb);
