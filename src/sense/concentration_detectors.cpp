@@ -64,7 +64,7 @@ struct Box {
 #pragma omp simd reduction(+ : n)
   for (int q = a; q < b; ++q) {
     const double px = xs[q] - cx, py = ys[q] - cy;
-    n += (cross(lo_x, lo_y, px, py) >= 0.0) & (cross(px, py, hi_x, hi_y) > 0.0) ? 1 : 0;
+    n += static_cast<int>(cross(lo_x, lo_y, px, py) >= 0.0) & static_cast<int>(cross(px, py, hi_x, hi_y) > 0.0);
   }
   return static_cast<int>(n);
 }
@@ -207,7 +207,8 @@ struct Span {
     for (int p = 0; p < n; ++p) {
       const double px = xs[p] - r.x_m, py = ys[p] - r.y_m;
       // Half-open sectors [lo, hi): a puck on a shared edge counts once. Carried pucks do not count (SPEC 2).
-      count += (holder[p] == kFloor) & (cross(lo_x, lo_y, px, py) >= 0.0) & (cross(px, py, hi_x, hi_y) > 0.0);
+      count += static_cast<int>(holder[p] == kFloor) & static_cast<int>(cross(lo_x, lo_y, px, py) >= 0.0) &
+               static_cast<int>(cross(px, py, hi_x, hi_y) > 0.0);
     }
     N[k] = count;
   }
