@@ -2,10 +2,14 @@
 #include <cairo.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -186,6 +190,67 @@ TEST_F(PlotTest, ReportIsSelfContainedAndSmall) {
   EXPECT_NE(html.find("id=\"replay-data\""), std::string::npos);
   for (const char* external : {"src=\"http", "href=\"http", "src=\"//", "<link", "@import", "url(http"})
     EXPECT_EQ(html.find(external), std::string::npos) << external;
+}
+
+// The images report.html embeds, decoded from their data URIs, in page order.
+std::vector<std::string> embedded_pngs(const std::string& html) {
+  static constexpr std::string_view kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::vector<std::string> out;
+  const std::string tag = "data:image/png;base64,";
+  for (std::size_t at = html.find(tag); at != std::string::npos; at = html.find(tag, at + 1)) {
+    std::string bytes;
+    unsigned bits = 0, value = 0;
+    for (std::size_t i = at + tag.size(); i < html.size() && kAlphabet.find(html[i]) != std::string::npos; ++i) {
+      value = value << 6 | static_cast<unsigned>(kAlphabet.find(html[i]));
+      bits += 6;
+      if (bits >= 8) {
+        bits -= 8;
+        bytes += static_cast<char>(value >> bits & 0xff);
+      }
+    }
+    out.push_back(bytes);
+  }
+  return out;
+}
+
+// A PNG's width and height from its header (the IHDR chunk, big-endian at bytes 16-23).
+std::pair<int, int> png_size(const std::string& png) {
+  auto word = [&](std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(png.at(at + k));
+    return static_cast<int>(v);
+  };
+  return {word(16), word(20)};
+}
+
+// Issue 11: 4,000 px swarm snapshots made a report of 21.6 MB. A snapshot wider than 1,600 px is embedded
+// scaled down to that width (the file beside the report keeps its size, and the caption links it); a
+// narrower one is embedded as its own bytes.
+TEST_F(PlotTest, ReportEmbedsWideSnapshotsScaledDown) {
+  const fs::path out = scratch_ / "run";
+  const auto r = run_cli({"run", "--controller", "random", "--seed", "2", "--max-minutes", "1", "--out", out.string(),
+                          "--snapshots", "0,1", "--snapshot-width", "3000"},
+                         scratch_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string full = read_file(out / "snapshot-01.png");
+  ASSERT_EQ(png_size(full).first, 3000);
+  std::vector<std::string> images = embedded_pngs(read_file(out / "report.html"));
+  ASSERT_EQ(images.size(), 2u);
+  const auto [w, h] = png_size(images[1]);
+  EXPECT_EQ(w, 1600);
+  EXPECT_EQ(h, static_cast<int>(std::lround(png_size(full).second * 1600.0 / 3000.0)));
+  EXPECT_LT(images[1].size(), full.size());
+  EXPECT_NE(read_file(out / "report.html").find("<a href=\"snapshot-01.png\">"), std::string::npos);
+  const fs::path image = scratch_ / "embedded.png";  // a PNG Cairo reads, with a drawing in it
+  write_file(image, images[1]);
+  expect_png_figure(image);
+
+  const auto p = run_cli({"plot", out.string(), "--snapshot-width", "1000"}, scratch_);
+  ASSERT_EQ(p.status, 0) << p.err;
+  images = embedded_pngs(read_file(out / "report.html"));
+  ASSERT_EQ(images.size(), 2u);
+  EXPECT_EQ(images[1], read_file(out / "snapshot-01.png"));
+  EXPECT_EQ(png_size(images[1]).first, 1000);
 }
 
 TEST_F(PlotTest, SnapshotsWithoutOutIsBadInput) {

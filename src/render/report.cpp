@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/csv.hpp"
+#include "render/png_preview.hpp"
 #include "render/report_page.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
@@ -33,6 +34,9 @@ constexpr std::size_t kMinReplayPoses = 20000;
 constexpr int kThinningStrides[] = {1, 2, 3, 4, 5, 6, 10, 12, 15, 20, 30, 60};
 constexpr double kPoseScale = 10000.0;  // 0.1 mm
 constexpr double kAngleScale = 1000.0;  // mrad
+// The snapshots' width in the page: the grid shows them a few hundred pixels wide, and 1,600 px still shows
+// 10,000 robots' piles (docs/swarm/); the files beside the report keep their full size.
+constexpr int kEmbeddedWidthPx = 1600;
 
 std::string escape(const std::string& s) {
   std::string out;
@@ -357,10 +361,14 @@ std::string run_report(const fs::path& dir) {
       const fs::path png = dir / snapshot_file_name(m, ImageFormat::kPng);
       const fs::path file = fs::exists(png) ? png : dir / snapshot_file_name(m, ImageFormat::kSvg);
       const char* mime = fs::exists(png) ? "image/png" : "image/svg+xml";
+      // A PNG wider than kEmbeddedWidthPx is embedded scaled down (4,000 px swarm snapshots made a report of
+      // 21.6 MB); the caption links the full-size file beside the report.
+      const std::string image =
+          fs::exists(png) ? png_preview(file.string(), kEmbeddedWidthPx) : read_whole_file(file.string());
       body += fmt::format(
           "<figure><img alt=\"minute {0}\" src=\"data:{1};base64,{2}\"><figcaption>Minute {0} "
-          "({3})</figcaption></figure>\n",
-          m, mime, base64(read_whole_file(file.string())), file.filename().string());
+          "(<a href=\"{3}\">{3}</a>)</figcaption></figure>\n",
+          m, mime, base64(image), escape(file.filename().string()));
     }
     body += "</div>\n";
   }
