@@ -57,12 +57,15 @@ void validate(const Scenario& s) {
   ProblemList problems(s.source);
   Checker c(problems);
   constexpr double kBig = 1e6;
-  const bool arena_ok = c.number("arena.width_m", s.arena.width_m, 0, 1000, true) &
-                        c.number("arena.height_m", s.arena.height_m, 0, 1000, true);
+  // Every key checked, so that one message names every problem: no short-circuit.
+  const bool width_ok = c.number("arena.width_m", s.arena.width_m, 0, 1000, true);
+  const bool height_ok = c.number("arena.height_m", s.arena.height_m, 0, 1000, true);
+  const bool arena_ok = width_ok && height_ok;
   const double area = s.arena.width_m * s.arena.height_m;
 
-  const bool pucks_ok = c.integer("pucks.count", s.pucks.count, 1, 100000) &
-                        c.number("pucks.radius_m", s.pucks.radius_m, 0, 1, true);
+  const bool puck_count_ok = c.integer("pucks.count", s.pucks.count, 1, 100000);
+  const bool puck_radius_ok = c.number("pucks.radius_m", s.pucks.radius_m, 0, 1, true);
+  const bool pucks_ok = puck_count_ok && puck_radius_ok;
   if (arena_ok && pucks_ok) {
     const double r = s.pucks.radius_m;
     if (s.pucks.layout == PuckLayout::kGrid) {
@@ -91,8 +94,9 @@ void validate(const Scenario& s) {
   }
 
   const double R = s.robots.radius_m;
-  const bool robots_ok = c.integer("robots.count", s.robots.count, 1, 100000) &
-                         c.number("robots.radius_m", R, 0, 1, true);
+  const bool robot_count_ok = c.integer("robots.count", s.robots.count, 1, 100000);
+  const bool robot_radius_ok = c.number("robots.radius_m", R, 0, 1, true);
+  const bool robots_ok = robot_count_ok && robot_radius_ok;
   c.number("robots.wheel_base_m", s.robots.wheel_base_m, 0, 10, true);
   c.number("robots.max_wheel_speed_mps", s.robots.max_wheel_speed_mps, 0, 100, true);
   if (c.number("robots.speed_mps", s.robots.speed_mps, 0, 100, true) &&

@@ -268,28 +268,32 @@ SectorCounts indexed_generic(const World& w, int robot) { return indexed_counts(
   return brute_force_counts(w, robot);
 }
 [[gnu::target("avx2")]] SectorCounts indexed_avx2(const World& w, int robot) { return indexed_counts(w, robot); }
-bool use_avx2(Vectors v) {
-  static const bool has_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
-  return v == Vectors::kBest && has_avx2;
-}
+#else
+constexpr auto brute_force_avx2 = brute_force_generic;
+constexpr auto indexed_avx2 = indexed_generic;
 #endif
+
+using Count = SectorCounts (*)(const World&, int);
+
+// One way of counting, on the AVX2 build where it is asked for (kBest) and the processor has AVX2.
+SectorCounts count_on(Vectors v, Count generic, Count avx2, const World& w, int robot) {
+#if STIGMERGY_HAS_AVX2_TARGET
+  static const bool has_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  if (v == Vectors::kBest && has_avx2) return avx2(w, robot);
+#endif
+  (void)v;
+  (void)avx2;
+  return generic(w, robot);
+}
 
 }  // namespace
 
 SectorCounts concentration_counts_brute_force(const World& w, int robot, Vectors v) {
-#if STIGMERGY_HAS_AVX2_TARGET
-  if (use_avx2(v)) return brute_force_avx2(w, robot);
-#endif
-  (void)v;
-  return brute_force_generic(w, robot);
+  return count_on(v, brute_force_generic, brute_force_avx2, w, robot);
 }
 
 SectorCounts concentration_counts_indexed(const World& w, int robot, Vectors v) {
-#if STIGMERGY_HAS_AVX2_TARGET
-  if (use_avx2(v)) return indexed_avx2(w, robot);
-#endif
-  (void)v;
-  return indexed_generic(w, robot);
+  return count_on(v, indexed_generic, indexed_avx2, w, robot);
 }
 
 // Below this many pucks the loop over every puck is the faster of the two, and both give the same counts
