@@ -238,7 +238,7 @@ TEST_F(PlotTest, ReportEmbedsWideSnapshotsScaledDown) {
   ASSERT_EQ(images.size(), 2u);
   const auto [w, h] = png_size(images[1]);
   EXPECT_EQ(w, 1600);
-  EXPECT_EQ(h, static_cast<int>(std::lround(png_size(full).second * 1600.0 / 3000.0)));
+  EXPECT_EQ(h, static_cast<int>(std::lround(png_size(full).second * (1600.0 / 3000.0))));
   EXPECT_LT(images[1].size(), full.size());
   EXPECT_NE(read_file(out / "report.html").find("<a href=\"snapshot-01.png\">"), std::string::npos);
   const fs::path image = scratch_ / "embedded.png";  // a PNG Cairo reads, with a drawing in it

@@ -33,6 +33,7 @@ std::string png_preview(const std::string& path, int max_width_px) {
     cairo_scale(cr.get(), scale, scale);
     cairo_set_source_surface(cr.get(), full.get(), 0.0, 0.0);
     cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_GOOD);
+    cairo_pattern_set_extend(cairo_get_source(cr.get()), CAIRO_EXTEND_PAD);  // no dark fringe at the edges
     cairo_paint(cr.get());
     check_cairo(cairo_status(cr.get()), "scaling a PNG down");
   }

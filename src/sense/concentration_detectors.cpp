@@ -259,7 +259,7 @@ struct Span {
 // Both ways compiled twice: for any x86-64 and for AVX2 (four doubles a vector instead of two), the body
 // inlined into each. Each test is an IEEE subtraction, product and comparison, exact whatever the vector
 // width, and the counts are integers, so both give the same bits (ConcentrationIndex compares them). AVX2 is
-// used when the processor has it: 1.4x faster at 100,000 pucks, 1.6x at the paper's 49 (BM_ConcentrationIndexed
+// used when the processor has it: 1.5x faster at 100,000 pucks, 1.6x at the paper's 49 (BM_ConcentrationIndexed
 // and BM_ConcentrationBruteForce against their Generic twins, Release).
 SectorCounts brute_force_generic(const World& w, int robot) { return brute_force_counts(w, robot); }
 SectorCounts indexed_generic(const World& w, int robot) { return indexed_counts(w, robot); }
@@ -296,7 +296,8 @@ SectorCounts concentration_counts_indexed(const World& w, int robot, Vectors v) 
   return count_on(v, indexed_generic, indexed_avx2, w, robot);
 }
 
-// Below this many pucks the loop over every puck is the faster of the two, and both give the same counts
+// Below about this many pucks the loop over every puck is the faster of the two (they are level near 100),
+// and both give the same counts
 // (BM_ConcentrationIndexed vs BM_ConcentrationBruteForce, Release, AVX2: 162 vs 97 ns at the paper's 49
 // pucks, 177 vs 183 ns at 98, 266 vs 827 ns at 490).
 constexpr std::size_t kIndexedFromPucks = 100;
