@@ -18,6 +18,12 @@ struct ContextDeleter {
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
+// A Cairo write function that appends to the std::string at `closure`: PNG, SVG and PDF bytes in memory.
+inline cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 // Cairo reports failures by status (out of memory, a write error): an internal error, not bad input.
 inline void check_cairo(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS)

@@ -11,15 +11,6 @@
 
 namespace stigmergy {
 
-namespace {
-
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-}  // namespace
-
 std::string png_preview(const std::string& path, int max_width_px) {
   SurfacePtr full(cairo_image_surface_create_from_png(path.c_str()));
   const int width = cairo_image_surface_get_width(full.get()), height = cairo_image_surface_get_height(full.get());

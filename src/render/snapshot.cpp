@@ -473,11 +473,6 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
   draw_legend(cr, s, page);
 }
 
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 }  // namespace
 
 std::string controller_display_name(const std::string& controller) {
