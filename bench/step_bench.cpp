@@ -1,11 +1,18 @@
 // Google Benchmark suite: the cost of one step() and of its sensing and measuring parts, and how the cost
 // per robot grows with the swarm (it should not: every neighbour query goes through a cell grid).
 // Run: build/stigmergy_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include <cmath>
 #include <cstdint>
+#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "control/goal_sector.hpp"
+#include "control/immune_network.hpp"
+#include "control/portable_exp.hpp"
 #include "sense/concentration_detectors.hpp"
 #include "stigmergy/clusters.hpp"
 #include "stigmergy/controller.hpp"
@@ -119,6 +126,61 @@ void BM_ScoopAndMicroswitch(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ScoopAndMicroswitch);
+
+// One decision of the immune network (eq. 2, 20 sub-iterations with the antigen held) of the paper's table,
+// over a fixed sequence of antigens like a run's: free space four times in five, the goal sector or none
+// held for a few decisions.
+void BM_ImmuneNetworkUpdate(benchmark::State& state) {
+  const ImmuneNetwork net(paper_scenario().network);
+  std::mt19937_64 gen(5);
+  std::vector<std::pair<unsigned, unsigned>> antigens;
+  while (antigens.size() < 4096) {
+    const unsigned obstacle = gen() % 5 == 0 ? static_cast<unsigned>(gen() % 32) : 0u;
+    const int goal = static_cast<int>(gen() % (kSectors + 1)) - 1;
+    for (int k = 1 + static_cast<int>(gen() % 8); k > 0 && antigens.size() < 4096; --k)
+      antigens.emplace_back(obstacle, goal_epitope(goal < 0 ? kNoGoal : goal));
+  }
+  ImmuneState s = net.rest();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    net.update(antigens[i].first, antigens[i].second, s);
+    benchmark::DoNotOptimize(s.concentration[0]);
+    i = (i + 1) % antigens.size();
+  }
+}
+BENCHMARK(BM_ImmuneNetworkUpdate);
+
+// exp over the squashing's arguments (offset - A for A in [-1, 1.5]): ours as the FMA build of the immune
+// network compiles it (fused multiply-adds as instructions), ours on the default instructions (std::fma the C
+// library's), and the C library's exp.
+double sum_exp_libm(const std::vector<double>& x) {
+  double sum = 0.0;
+  for (double v : x) sum += std::exp(v);
+  return sum;
+}
+double sum_exp_portable(const std::vector<double>& x) {
+  double sum = 0.0;
+  for (double v : x) sum += portable_exp(v);
+  return sum;
+}
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+[[gnu::target("fma")]] double sum_exp_portable_fma(const std::vector<double>& x) {
+  double sum = 0.0;
+  for (double v : x) sum += portable_exp(v);
+  return sum;
+}
+#else
+double sum_exp_portable_fma(const std::vector<double>& x) { return sum_exp_portable(x); }
+#endif
+void exp_throughput(benchmark::State& state, double (*sum_exp)(const std::vector<double>&)) {
+  std::vector<double> x(1024);
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = -1.0 + 2.5 * static_cast<double>(k) / static_cast<double>(x.size());
+  for (auto _ : state) benchmark::DoNotOptimize(sum_exp(x));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(x.size()));
+}
+BENCHMARK_CAPTURE(exp_throughput, Portable, sum_exp_portable_fma)->Name("BM_ExpPortable");
+BENCHMARK_CAPTURE(exp_throughput, PortableGeneric, sum_exp_portable)->Name("BM_ExpPortableGeneric");
+BENCHMARK_CAPTURE(exp_throughput, Libm, sum_exp_libm)->Name("BM_ExpLibm");
 
 void BM_CountClusters(benchmark::State& state) {
   const Scenario s = paper_with("random");

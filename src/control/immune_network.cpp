@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "control/portable_exp.hpp"
+
 namespace stigmergy {
 
 namespace {
@@ -95,10 +97,13 @@ double ImmuneNetwork::antigen_affinity(int i, unsigned obstacle_epitope, unsigne
   return obstacle_m_[(obstacle_epitope & kAllBits) * n_ + i] + goal_m_[(goal_epitope & kAllBits) * n_ + i];
 }
 
-// Ishiguro's squashing of the raw level (SPEC 4).
-double ImmuneNetwork::squash(double level) const { return 1.0 / (1.0 + std::exp(offset_ - level)); }
+// Ishiguro's squashing of the raw level (SPEC 4), with the exp that gives the same bits on every machine.
+// Both always inlined, so that update_fma has its own.
+[[gnu::always_inline]] inline double ImmuneNetwork::squash(double level) const {
+  return 1.0 / (1.0 + portable_exp(offset_ - level));
+}
 
-double ImmuneNetwork::sigma(double level) const {
+[[gnu::always_inline]] inline double ImmuneNetwork::sigma(double level) const {
   // Levels rest on the clip bounds much of the time: their squashing is computed once (the same bits).
   if (level == level_min_) return sigma_min_;
   if (level == level_max_) return sigma_max_;
@@ -111,7 +116,8 @@ ImmuneState ImmuneNetwork::rest() const {
   return s;
 }
 
-void ImmuneNetwork::update(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const {
+[[gnu::always_inline]] inline void ImmuneNetwork::update_body(unsigned obstacle_epitope, unsigned goal_epitope,
+                                                              ImmuneState& state) const {
   const int n = n_;
   std::array<double, kMaxAntibodies> drive;  // m_i - k_i: the antigen is held through the decision
   const double* mo = &obstacle_m_[(obstacle_epitope & kAllBits) * n];
@@ -177,6 +183,29 @@ void ImmuneNetwork::update(unsigned obstacle_epitope, unsigned goal_epitope, Imm
       a[i] = sigma(A[i]);
     }
   }
+}
+
+void ImmuneNetwork::update_generic(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const {
+  update_body(obstacle_epitope, goal_epitope, state);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+[[gnu::target("fma")]] void ImmuneNetwork::update_fma(unsigned obstacle_epitope, unsigned goal_epitope,
+                                                      ImmuneState& state) const {
+  update_body(obstacle_epitope, goal_epitope, state);
+}
+#else
+void ImmuneNetwork::update_fma(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const {
+  update_body(obstacle_epitope, goal_epitope, state);
+}
+#endif
+
+void ImmuneNetwork::update(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  static const bool has_fma = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
+  if (has_fma) return update_fma(obstacle_epitope, goal_epitope, state);
+#endif
+  update_generic(obstacle_epitope, goal_epitope, state);
 }
 
 int ImmuneNetwork::winner(const ImmuneState& state) const {

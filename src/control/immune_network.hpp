@@ -61,6 +61,11 @@ class ImmuneNetwork {
  private:
   double squash(double level) const;
   double sigma(double level) const;
+  // update() compiled for any x86-64 and for processors with FMA (portable_exp's fused multiply-adds as
+  // instructions rather than calls): the same bits either way.
+  void update_generic(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
+  void update_fma(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
+  void update_body(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
 
   int n_ = 0;
   std::vector<Antibody> antibodies_;
