@@ -7,7 +7,7 @@
 // optimized-routines, Szabolcs Nagy; glibc's sysdeps/ieee754/dbl-64/e_exp.c) with every multiply-add that
 // glibc 2.36's FMA build fuses written as std::fma, in the same order, so that it gives exactly that build's
 // bits, the ones our hashes were pinned with, and std::fma (correctly rounded by the C standard, in hardware or
-// not) gives them everywhere. Checked against glibc's exp over 2,000,000,000 arguments (docs/model.md; PortableExp tests).
+// not) gives them everywhere. Equal to glibc's exp over 2,000,000,000 arguments (docs/model.md, PortableExp).
 //
 // exp(x) = 2^(k/N) e^r with k = round(x N / ln 2), N = 128, r = x - k ln 2 / N in [-ln 2 / 2N, ln 2 / 2N]:
 // 2^(k/N) from the table (its head with the exponent k / N added to the bits, and a tail that corrects the
