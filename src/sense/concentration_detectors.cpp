@@ -85,6 +85,36 @@ int pucks_in_rows(const PuckRows& g, int first, int last) {  // rows first..last
 // range's first cell are counted by their number, those of the cells after its last likewise, and every puck
 // of the cells it touches is tested. Going away from the apex the line moves towards u_x: once past the box
 // it stays past it.
+// The rows' tests, a block at a time: a row's pucks are mostly not in the cache, and the loop that tests them
+// ends where its data says, so the processor seldom runs ahead into the next row's loads by itself. The
+// block's slot ranges are found first and their first lines fetched, so that the rows' misses overlap.
+constexpr int kRowBlock = 16;
+struct RowRange {
+  int first_slot, end_slot, row;
+};
+
+template <bool kUp>
+[[gnu::always_inline]] inline int test_rows(const PuckRows& g, const RowRange* ranges, int count, double ux,
+                                            double uy, double cx, double cy) {
+  const double* const xs = g.x.data();
+  const double* const ys = g.y.data();
+  int sum = 0;
+  for (int j = 0; j < count; ++j) {
+    const int first_slot = ranges[j].first_slot, end_slot = ranges[j].end_slot, r = ranges[j].row;
+    // Every puck of the cells that [xa, xb] touches is tested: a counted loop without a data-dependent exit,
+    // which the compiler vectorises, is faster than finding the range's ends puck by puck (issue 11).
+    std::int64_t left = 0;  // 64 bits wide like the doubles, so that the tests and the count share vectors
+#pragma omp simd reduction(+ : left)
+    for (int q = first_slot; q < end_slot; ++q) left += cross(ux, uy, xs[q] - cx, ys[q] - cy) >= 0.0 ? 1 : 0;
+    // Up, the closed left is the side of smaller x: the pucks before the tested ones; down, those after.
+    // The row's ends from the short per-row arrays, which stay in cache, rather than from its cells.
+    const int row_first = g.row_begin[r];
+    sum += static_cast<int>(left) +
+           (kUp ? first_slot - row_first : row_first + (g.rows_below[r + 1] - g.rows_below[r]) - end_slot);
+  }
+  return sum;
+}
+
 template <bool kUp>
 [[gnu::always_inline]] inline int walk_rows(const PuckRows& g, const Box& b, double ux, double uy, int first) {
   const double k = ux / uy, mu = kMargin / std::abs(uy);
@@ -98,35 +128,40 @@ template <bool kUp>
   const double* const ys = g.y.data();
   double t_near = k * (edge[kUp ? first : first + 1] - cy);
   int sum = 0;
+  RowRange ranges[kRowBlock];
+  int count = 0;
   for (int r = first; kUp ? r < g.rows : r >= 0; r += kUp ? 1 : -1) {
     const double t_far = k * (edge[kUp ? r + 1 : r] - cy);
     const double xa = x_left + std::min(t_near, t_far), xb = x_right + std::max(t_near, t_far);
     t_near = t_far;
     const int* const row = cells + static_cast<std::ptrdiff_t>(r) * stride;
     if (xa > x_hi) [[unlikely]] {  // the whole row lies left of the line
-      if (ux > 0.0) return sum + (kUp ? pucks_in_rows(g, r, g.rows - 1) : 0);  // and so do all farther rows
+      if (ux > 0.0) {  // and so do all farther rows
+        sum += kUp ? pucks_in_rows(g, r, g.rows - 1) : 0;
+        break;
+      }
       if (kUp) sum += row[cols] - row[0];
       continue;
     }
     if (xb < x_lo) [[unlikely]] {  // the whole row lies right of the line
-      if (ux < 0.0) return sum + (kUp ? 0 : pucks_in_rows(g, 0, r));
+      if (ux < 0.0) {
+        sum += kUp ? 0 : pucks_in_rows(g, 0, r);
+        break;
+      }
       if (!kUp) sum += row[cols] - row[0];
       continue;
     }
-    // Every puck of the cells that [xa, xb] touches is tested: a counted loop without a data-dependent exit,
-    // which the compiler vectorises, is faster than finding the range's ends puck by puck (issue 11).
     const int first_slot = row[static_cast<int>(std::min(std::max(xa * inv, 0.0), last_col))];
     const int end_slot = row[static_cast<int>(std::min(std::max(xb * inv, 0.0), last_col)) + 1];
-    std::int64_t left = 0;  // 64 bits wide like the doubles, so that the tests and the count share vectors
-#pragma omp simd reduction(+ : left)
-    for (int q = first_slot; q < end_slot; ++q) left += cross(ux, uy, xs[q] - cx, ys[q] - cy) >= 0.0 ? 1 : 0;
-    // Up, the closed left is the side of smaller x: the pucks before the tested ones; down, those after.
-    // The row's ends from the short per-row arrays, which stay in cache, rather than from its cells.
-    const int row_first = g.row_begin[r];
-    sum += static_cast<int>(left) +
-           (kUp ? first_slot - row_first : row_first + (g.rows_below[r + 1] - g.rows_below[r]) - end_slot);
+    __builtin_prefetch(xs + first_slot);
+    __builtin_prefetch(ys + first_slot);
+    ranges[count++] = {first_slot, end_slot, r};
+    if (count == kRowBlock) {
+      sum += test_rows<kUp>(g, ranges, count, ux, uy, cx, cy);
+      count = 0;
+    }
   }
-  return sum;
+  return sum + test_rows<kUp>(g, ranges, count, ux, uy, cx, cy);
 }
 
 [[gnu::always_inline]] inline int walk_edge(const PuckRows& g, const Box& b, double ux, double uy, int zone_bottom,
