@@ -75,16 +75,6 @@ int pucks_in_rows(const PuckRows& g, int first, int last) {  // rows first..last
   return first > last ? 0 : g.rows_below[last + 1] - g.rows_below[first];
 }
 
-// The sum over the rows on u's side of the apex zone (above zone_top if u points up, below zone_bottom if it
-// points down) of the floor pucks on the closed left of the line through the apex along u.
-//
-// In row r the line runs from x = cx + k dy to cx + k dy' over the row's height (dy, dy' its bottom and top
-// relative to the apex). A puck left of that range by mu lies on the line's left by at least kMargin if u
-// points up (on its right if u points down), a puck right of it by mu on the other side, so the reference
-// predicate agrees with its side. The row is sorted by x in column order: the pucks of the cells before the
-// range's first cell are counted by their number, those of the cells after its last likewise, and every puck
-// of the cells it touches is tested. Going away from the apex the line moves towards u_x: once past the box
-// it stays past it.
 // The rows' tests, a block at a time: a row's pucks are mostly not in the cache, and the loop that tests them
 // ends where its data says, so the processor seldom runs ahead into the next row's loads by itself. The
 // block's slot ranges are found first and their first lines fetched, so that the rows' misses overlap.
@@ -115,6 +105,16 @@ template <bool kUp>
   return sum;
 }
 
+// The sum over the rows on u's side of the apex zone (above zone_top if u points up, below zone_bottom if it
+// points down) of the floor pucks on the closed left of the line through the apex along u.
+//
+// In row r the line runs from x = cx + k dy to cx + k dy' over the row's height (dy, dy' its bottom and top
+// relative to the apex). A puck left of that range by mu lies on the line's left by at least kMargin if u
+// points up (on its right if u points down), a puck right of it by mu on the other side, so the reference
+// predicate agrees with its side. The row is sorted by x in column order: the pucks of the cells before the
+// range's first cell are counted by their number, those of the cells after its last likewise, and every puck
+// of the cells it touches is tested. Going away from the apex the line moves towards u_x: once past the box
+// it stays past it.
 template <bool kUp>
 [[gnu::always_inline]] inline int walk_rows(const PuckRows& g, const Box& b, double ux, double uy, int first) {
   const double k = ux / uy, mu = kMargin / std::abs(uy);
