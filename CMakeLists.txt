@@ -203,11 +203,13 @@ if(STIGMERGY_BUILD_TESTS)
   add_test(NAME FuzzReplay.experiment COMMAND fuzz_replay_experiment ${CMAKE_SOURCE_DIR}/data/experiments
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/experiment ${CMAKE_SOURCE_DIR}/fuzz/regressions/experiment)
   # portable_exp's table (src/control/exp_table.inc) is what its generator computes from the mathematics.
-  find_program(STIGMERGY_PYTHON3 python3)
-  if(STIGMERGY_PYTHON3)
-    add_test(NAME ExpTable.MatchesItsGenerator COMMAND ${STIGMERGY_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/exp_table.py
-      --check ${CMAKE_SOURCE_DIR}/src/control/exp_table.inc)
+  if(DEFINED Python_EXECUTABLE)
+    set(STIGMERGY_PYTHON3 ${Python_EXECUTABLE})
+  else()
+    find_program(STIGMERGY_PYTHON3 python3 REQUIRED)
   endif()
+  add_test(NAME ExpTable.MatchesItsGenerator COMMAND ${STIGMERGY_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/exp_table.py
+    --check ${CMAKE_SOURCE_DIR}/src/control/exp_table.inc)
 endif()
 
 if(STIGMERGY_BUILD_BENCH)

@@ -59,13 +59,14 @@ class ImmuneNetwork {
   int winner(const ImmuneState& state) const;
 
  private:
-  double squash(double level) const;
-  double sigma(double level) const;
+  // Defined (inline, always inlined) in immune_network.cpp, their only user.
+  inline double squash(double level) const;
+  inline double sigma(double level) const;
   // update() compiled for any x86-64 and for processors with FMA (portable_exp's fused multiply-adds as
   // instructions rather than calls): the same bits either way.
   void update_generic(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
   void update_fma(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
-  void update_body(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
+  inline void update_body(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const;
 
   int n_ = 0;
   std::vector<Antibody> antibodies_;
