@@ -13,6 +13,7 @@
 #include "control/goal_sector.hpp"
 #include "control/immune_network.hpp"
 #include "control/portable_exp.hpp"
+#include "cpu_features.hpp"
 #include "sense/concentration_detectors.hpp"
 #include "stigmergy/clusters.hpp"
 #include "stigmergy/controller.hpp"
@@ -163,15 +164,11 @@ double sum_exp_portable(const std::vector<double>& x) {
   for (double v : x) sum += portable_exp(v);
   return sum;
 }
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-[[gnu::target("fma")]] double sum_exp_portable_fma(const std::vector<double>& x) {
+STIGMERGY_TARGET("fma") double sum_exp_portable_fma(const std::vector<double>& x) {
   double sum = 0.0;
   for (double v : x) sum += portable_exp(v);
   return sum;
 }
-#else
-double sum_exp_portable_fma(const std::vector<double>& x) { return sum_exp_portable(x); }
-#endif
 void exp_throughput(benchmark::State& state, double (*sum_exp)(const std::vector<double>&)) {
   std::vector<double> x(1024);
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = -1.0 + 2.5 * static_cast<double>(k) / static_cast<double>(x.size());

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "control/portable_exp.hpp"
+#include "cpu_features.hpp"
 
 namespace stigmergy {
 
@@ -189,22 +190,13 @@ void ImmuneNetwork::update_generic(unsigned obstacle_epitope, unsigned goal_epit
   update_body(obstacle_epitope, goal_epitope, state);
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-[[gnu::target("fma")]] void ImmuneNetwork::update_fma(unsigned obstacle_epitope, unsigned goal_epitope,
-                                                      ImmuneState& state) const {
+STIGMERGY_TARGET("fma") void ImmuneNetwork::update_fma(unsigned obstacle_epitope, unsigned goal_epitope,
+                                                        ImmuneState& state) const {
   update_body(obstacle_epitope, goal_epitope, state);
 }
-#else
-void ImmuneNetwork::update_fma(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const {
-  update_body(obstacle_epitope, goal_epitope, state);
-}
-#endif
 
 void ImmuneNetwork::update(unsigned obstacle_epitope, unsigned goal_epitope, ImmuneState& state) const {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  static const bool has_fma = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
-  if (has_fma) return update_fma(obstacle_epitope, goal_epitope, state);
-#endif
+  if (cpu_has_fma()) return update_fma(obstacle_epitope, goal_epitope, state);
   update_generic(obstacle_epitope, goal_epitope, state);
 }
 

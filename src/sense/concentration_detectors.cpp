@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "cpu_features.hpp"
 #include "sense/sectors.hpp"
 #include "stigmergy/sensors.hpp"
 
@@ -42,13 +43,6 @@ constexpr double kApexGap = 1e-6;
 // by sector in every row: their edges' lines are too close for kApexGap to keep them apart.
 constexpr double kMinSinSpan = 1e-4;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// GCC and Clang compile a function for another instruction set by an attribute, on x86-64.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define STIGMERGY_HAS_AVX2_TARGET 1
-#else
-#define STIGMERGY_HAS_AVX2_TARGET 0
-#endif
 
 struct Box {
   double cx, cy;        // the apex
@@ -298,27 +292,16 @@ struct Span {
 // and BM_ConcentrationBruteForce against their Generic twins, Release).
 SectorCounts brute_force_generic(const World& w, int robot) { return brute_force_counts(w, robot); }
 SectorCounts indexed_generic(const World& w, int robot) { return indexed_counts(w, robot); }
-#if STIGMERGY_HAS_AVX2_TARGET
-[[gnu::target("avx2")]] SectorCounts brute_force_avx2(const World& w, int robot) {
+STIGMERGY_TARGET("avx2") SectorCounts brute_force_avx2(const World& w, int robot) {
   return brute_force_counts(w, robot);
 }
-[[gnu::target("avx2")]] SectorCounts indexed_avx2(const World& w, int robot) { return indexed_counts(w, robot); }
-#else
-constexpr auto brute_force_avx2 = brute_force_generic;
-constexpr auto indexed_avx2 = indexed_generic;
-#endif
+STIGMERGY_TARGET("avx2") SectorCounts indexed_avx2(const World& w, int robot) { return indexed_counts(w, robot); }
 
 using Count = SectorCounts (*)(const World&, int);
 
 // One way of counting, on the AVX2 build where it is asked for (kBest) and the processor has AVX2.
 SectorCounts count_on(Vectors v, Count generic, Count avx2, const World& w, int robot) {
-#if STIGMERGY_HAS_AVX2_TARGET
-  static const bool has_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
-  if (v == Vectors::kBest && has_avx2) return avx2(w, robot);
-#endif
-  (void)v;
-  (void)avx2;
-  return generic(w, robot);
+  return v == Vectors::kBest && cpu_has_avx2() ? avx2(w, robot) : generic(w, robot);
 }
 
 }  // namespace
