@@ -177,7 +177,9 @@ if(STIGMERGY_BUILD_TESTS)
   endif()
   add_executable(stigmergy_tests ${STIGMERGY_TEST_SOURCES})
   target_include_directories(stigmergy_tests PRIVATE src tests)
-  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main)
+  # toml++ too: the TOML reader's tests (tests/toml_reader_test.cpp) parse with it.
+  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main
+    tomlplusplus::tomlplusplus)
   target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
   if(TARGET stigmergy_mpi AND STIGMERGY_MPIEXEC)
     # The MPI tests start the binary under mpirun; without MPI they are skipped, saying why.

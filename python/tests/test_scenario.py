@@ -81,6 +81,11 @@ def test_a_bad_file_is_input_error_naming_it(tmp_path):
         stigmergy.Scenario.load(str(tmp_path / "missing.toml"))
     with pytest.raises(stigmergy.InputError):
         stigmergy.Scenario.parse("this is = = not toml")
+    # Issue 23: 50,000 parts overflowed toml++'s stack and segfaulted the interpreter.
+    with pytest.raises(ValueError, match=r"^deep.toml:2: nested more than 64 levels deep"):
+        stigmergy.Scenario.parse("seed = 1\n" + ".".join(["a"] * 50000) + " = 1\n", "deep.toml")
+    with pytest.raises(ValueError, match=r"unknown key"):  # an override's dotted key makes as many tables
+        stigmergy.Scenario.paper().override({".".join(["a"] * 50000): 1})
 
 
 def test_scenarios_pickle_with_every_parameter():

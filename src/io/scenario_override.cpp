@@ -29,6 +29,8 @@ void insert_value(toml::table& table, const std::string& key, const KeyValue& va
 // of the path is already a value, or the key has an empty part or an index.
 bool insert_dotted(toml::table& root, const std::string& key, const KeyValue& value) {
   if (key.empty() || key.find_first_of("[]\"' ") != std::string::npos) return false;
+  // No scenario key has more than a few parts; a key of thousands would nest as many tables (toml_reader.hpp).
+  if (std::count(key.begin(), key.end(), '.') >= kMaxTomlDepth) return false;
   toml::table* t = &root;
   std::size_t begin = 0;
   for (;;) {

@@ -1,9 +1,12 @@
 #include "io/toml_reader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -40,14 +43,261 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+namespace {
+
+// A linear pass over TOML text that follows what toml++ will make of it just far enough to count how deep each
+// key and value sits: table headers, dotted keys (bare, "basic" and 'literal' parts), arrays and inline
+// tables, skipping strings (multi-line ones too) and comments. Where the text is not TOML, toml++ stops with a
+// syntax error at or before that point, so what the scan makes of the rest does not matter; it only has to
+// make progress and never undercount valid text.
+class DepthScan {
+ public:
+  DepthScan(std::string_view text, int limit) : t_(text), limit_(limit) {}
+  int exceeded_at();
+
+ private:
+  enum class Want { kStatement, kValue, kKey, kAfter };
+  struct Open {
+    char kind;  // '[' or '{'
+    int depth;  // of the array or inline table itself
+  };
+  bool at_end() const { return i_ >= t_.size(); }
+  char peek(std::size_t k = 0) const { return i_ + k < t_.size() ? t_[i_ + k] : '\0'; }
+  static bool bare(char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return std::isalnum(u) != 0 || c == '_' || c == '-' || u >= 0x80;
+  }
+  static bool ends_scalar(char c) { return c == ',' || c == ']' || c == '}' || c == '\n' || c == '#'; }
+  void skip_blanks() {
+    while (!at_end() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\r')) ++i_;
+  }
+  void skip_line() {
+    while (!at_end() && t_[i_] != '\n') ++i_;
+  }
+  void skip_string();
+  int key_parts();
+
+  std::string_view t_;
+  int limit_;
+  std::size_t i_ = 0;
+  int line_ = 1;
+};
+
+// At a quote: past the string. A single-line string ends at its line's end at the latest.
+void DepthScan::skip_string() {
+  const char q = t_[i_];
+  const bool escapes = q == '"';
+  if (peek(1) == q && peek(2) == q) {
+    for (i_ += 3; !at_end();) {
+      const char c = t_[i_];
+      if (c == '\n') {
+        ++line_;
+        ++i_;
+      } else if (c == '\\' && escapes) {
+        ++i_;
+        if (!at_end() && t_[i_] == '\n') ++line_;
+        if (!at_end()) ++i_;
+      } else if (c == q && peek(1) == q && peek(2) == q) {
+        // Up to two more quotes may follow (TOML 1.0: they end the content): they come where the scan looks
+        // for a comma or a closer next, which steps over them.
+        i_ += 3;
+        return;
+      } else {
+        ++i_;
+      }
+    }
+    return;
+  }
+  for (++i_; !at_end() && t_[i_] != '\n';) {
+    const char c = t_[i_++];
+    if (c == q) return;
+    if (c == '\\' && escapes && !at_end() && t_[i_] != '\n') ++i_;
+  }
+}
+
+// A dotted key from here: its number of parts, 0 when there is none.
+int DepthScan::key_parts() {
+  int parts = 0;
+  for (;;) {
+    skip_blanks();
+    const char c = peek();
+    if (!at_end() && (c == '"' || c == '\'')) {
+      skip_string();
+    } else if (!at_end() && bare(c)) {
+      while (!at_end() && bare(t_[i_])) ++i_;
+    } else {
+      return parts;
+    }
+    ++parts;
+    skip_blanks();
+    if (peek() != '.') return parts;
+    ++i_;
+  }
+}
+
+int DepthScan::exceeded_at() {
+  std::vector<Open> open;
+  int table = 0;        // the depth of the current [table] or [[array of tables]] element
+  int value_depth = 0;  // where the value to come sits
+  Want want = Want::kStatement;
+  while (!at_end()) {
+    skip_blanks();
+    if (at_end()) break;
+    const char c = t_[i_];
+    if (c == '#') {
+      skip_line();
+      continue;
+    }
+    if (c == '\n') {
+      ++line_;
+      ++i_;
+      if (open.empty()) want = Want::kStatement;  // inside an array (or an inline table) the value goes on
+      continue;
+    }
+    switch (want) {
+      case Want::kStatement: {
+        if (c == '[') {
+          const bool array_of_tables = peek(1) == '[';
+          i_ += array_of_tables ? 2 : 1;
+          table = key_parts() + (array_of_tables ? 1 : 0);
+          if (table > limit_) return line_;
+          skip_line();
+          continue;
+        }
+        const int parts = key_parts();
+        skip_blanks();
+        if (parts == 0 || peek() != '=') {
+          skip_line();
+          continue;
+        }
+        ++i_;
+        value_depth = table + parts;
+        if (value_depth > limit_) return line_;
+        want = Want::kValue;
+        continue;
+      }
+      case Want::kValue:
+        if (c == ']' && !open.empty() && open.back().kind == '[') {  // an empty array, or a trailing comma
+          open.pop_back();
+          ++i_;
+          want = Want::kAfter;
+          continue;
+        }
+        if (value_depth > limit_) return line_;
+        if (c == '"' || c == '\'') {
+          skip_string();
+          want = Want::kAfter;
+        } else if (c == '[') {
+          open.push_back({'[', value_depth});
+          ++i_;
+          ++value_depth;
+        } else if (c == '{') {
+          open.push_back({'{', value_depth});
+          ++i_;
+          want = Want::kKey;
+        } else {
+          while (!at_end() && !ends_scalar(t_[i_])) ++i_;  // a number, boolean or date
+          want = Want::kAfter;
+        }
+        continue;
+      case Want::kKey: {
+        if (open.empty()) {  // not reached: kKey follows a '{' or a ','
+          want = Want::kStatement;
+          continue;
+        }
+        if (c == '}') {
+          open.pop_back();
+          ++i_;
+          want = Want::kAfter;
+          continue;
+        }
+        const int parts = key_parts();
+        skip_blanks();
+        if (parts == 0) {
+          ++i_;
+          continue;
+        }
+        if (peek() != '=') continue;
+        ++i_;
+        value_depth = open.back().depth + parts;
+        if (value_depth > limit_) return line_;
+        want = Want::kValue;
+        continue;
+      }
+      case Want::kAfter:
+        if (open.empty()) {
+          skip_line();
+          want = Want::kStatement;
+        } else if (c == ',') {
+          ++i_;
+          if (open.back().kind == '[') {
+            value_depth = open.back().depth + 1;
+            want = Want::kValue;
+          } else {
+            want = Want::kKey;
+          }
+        } else if ((c == ']' && open.back().kind == '[') || (c == '}' && open.back().kind == '{')) {
+          open.pop_back();
+          ++i_;
+        } else {
+          ++i_;
+        }
+        continue;
+    }
+  }
+  return 0;
+}
+
+std::string too_deep(int limit) {
+  return fmt::format("nested more than {} levels deep (tables, arrays and the parts of dotted keys count a level "
+                     "each)",
+                     limit);
+}
+
+}  // namespace
+
+int toml_depth_exceeded_at(std::string_view text, int limit) { return DepthScan(text, limit).exceeded_at(); }
+
+TomlDepth toml_depth(const toml::table& root, int limit) {
+  struct Item {
+    const toml::node* node;
+    int depth;
+    int line;
+  };
+  TomlDepth deepest;
+  std::vector<Item> todo{{&root, 0, 0}};
+  while (!todo.empty()) {
+    const Item item = todo.back();
+    todo.pop_back();
+    const int line = item.node->source().begin.line > 0 ? static_cast<int>(item.node->source().begin.line) : item.line;
+    deepest.depth = std::max(deepest.depth, item.depth);
+    if (item.depth > limit && line > 0 && (deepest.first_line_beyond == 0 || line < deepest.first_line_beyond))
+      deepest.first_line_beyond = line;
+    if (const toml::table* t = item.node->as_table()) {
+      for (const auto& [k, child] : *t) todo.push_back({&child, item.depth + 1, line});
+    } else if (const toml::array* a = item.node->as_array()) {
+      for (const toml::node& child : *a) todo.push_back({&child, item.depth + 1, line});
+    }
+  }
+  return deepest;
+}
+
 toml::table parse_toml_text(const std::string& text, const std::string& source) {
+  // Before toml++ sees it (whose recursion a deep enough text overflows), then exactly on what it made.
+  if (const int line = toml_depth_exceeded_at(text, kMaxTomlDepth); line > 0)
+    throw InputError(Problem{fmt::format("{}:{}", source, line), "", "", too_deep(kMaxTomlDepth)});
+  toml::table root;
   try {
-    return toml::parse(text, source);
+    root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     std::string what(e.description());
     throw InputError(Problem{fmt::format("{}:{}:{}", source, b.line, b.column), "", "", "TOML syntax error: " + what});
   }
+  // Arrays of tables add a level the scan does not see (the real depth is at most twice the scan's).
+  if (const TomlDepth d = toml_depth(root, kMaxTomlDepth); d.depth > kMaxTomlDepth)
+    throw InputError(Problem{fmt::format("{}:{}", source, d.first_line_beyond), "", "", too_deep(kMaxTomlDepth)});
+  return root;
 }
 
 toml::table parse_toml_file(const std::string& path) { return parse_toml_text(read_text_file(path), path); }

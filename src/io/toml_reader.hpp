@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include <toml++/toml.h>
 
@@ -53,7 +54,28 @@ std::string where(const std::string& file, const toml::node& node);
 // A short rendering of a node's value for messages.
 std::string show(const toml::node& node);
 
-// Parses a file; a missing file or a syntax error becomes an InputError naming file, line and column.
+// How deep the tables, arrays and dotted keys of any file we read may nest. toml++ parses and frees dotted keys
+// and table headers recursively without a bound of its own, so that a header of 50,000 parts overflows the
+// stack; our files nest 4 deep (an array of tables' table's inline table's key). The bound is checked on the
+// text before toml++ parses it, and again, exactly, on the table it made.
+inline constexpr int kMaxTomlDepth = 64;
+
+// The first line at which `text`, read as TOML, nests tables, arrays and dotted key parts deeper than `limit`
+// (counting each key part, each header part and each array or inline table one level; the part of a header
+// naming an array of tables counts once, so the real depth is at most twice this count), or 0 when it never
+// does. Linear in the text, never recursive; meant for any bytes (unterminated strings end at the line's end).
+int toml_depth_exceeded_at(std::string_view text, int limit);
+
+// The depth of a parsed table (its keys' values at 1), counted without recursion, and the first line of a node
+// deeper than `limit` (0: none, or a table built in memory, which has no lines).
+struct TomlDepth {
+  int depth = 0;
+  int first_line_beyond = 0;
+};
+TomlDepth toml_depth(const toml::table& root, int limit);
+
+// Parses a file; a missing file or a syntax error becomes an InputError naming file, line and column, and so
+// does nesting deeper than kMaxTomlDepth (file and line).
 toml::table parse_toml_file(const std::string& path);
 // Parses text that came from `source` (a file name, for messages).
 toml::table parse_toml_text(const std::string& text, const std::string& source);
