@@ -1,7 +1,7 @@
 # The Python module: build/python/stigmergy/ is the package (the .py files copied from python/stigmergy/,
 # the extension _stigmergy built here), importable with PYTHONPATH=build/python.
 pybind11_add_module(_stigmergy MODULE src/module.cpp src/scenario.cpp src/controllers.cpp src/views.cpp
-  src/simulation.cpp src/sweep.cpp)
+  src/simulation.cpp src/sweep.cpp src/toml_dict.cpp)
 target_link_libraries(_stigmergy PRIVATE stigmergy_core tomlplusplus::tomlplusplus)
 # The engine's own src/ too: src/io/experiment_file.hpp reads a dict as an experiment file's TOML table.
 target_include_directories(_stigmergy PRIVATE src ${CMAKE_SOURCE_DIR}/src)

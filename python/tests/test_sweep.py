@@ -1,6 +1,8 @@
 """stigmergy.sweep: the command line's sweep, its tables as DataFrames; files and dicts; bad input."""
 
 import _thread
+import subprocess
+import sys
 import threading
 import time
 
@@ -149,6 +151,54 @@ def test_wrong_types_are_type_errors():
         stigmergy.sweep({**MORRIS, "morris": {3: 4}})
     with pytest.raises(TypeError):
         stigmergy.sweep(MORRIS, jobs="two")
+
+
+def in_a_child(code):
+    """Runs `code` in a fresh interpreter (so that a crash fails this test alone); its status and stderr."""
+    p = subprocess.run([sys.executable, "-c", "import stigmergy\n" + code], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stderr
+
+
+def test_a_dict_that_holds_itself_is_a_value_error():
+    # Issue 23: these recursed without end and segfaulted the interpreter.
+    status, err = in_a_child(
+        "d = {}\nd['me'] = d\n"
+        "try:\n    stigmergy.sweep(d)\nexcept ValueError as e:\n    print(e, file=__import__('sys').stderr)\n")
+    assert status == 0, err
+    assert err == ("sweep: me: holds itself (a dict or list inside itself): an experiment's keys are a tree, "
+                   "as in a file\n")
+    looped = {**MORRIS, "factor": list(MORRIS["factor"])}
+    looped["factor"].append(looped["factor"])
+    with pytest.raises(stigmergy.InputError, match=r"^sweep: factor\[3\]: holds itself"):
+        stigmergy.sweep(looped)
+    # The same dict twice side by side is a tree, not a cycle.
+    shared = {"from": 0.04, "to": 0.08}
+    twice = {**MORRIS, "factor": [MORRIS["factor"][0], {"key": "robots.speed_mps", "range": shared},
+                                  {"key": "network.alpha", "range": shared}]}
+    assert stigmergy.sweep(twice).total_runs == 2 * 3 * 3
+
+
+def test_a_dict_nested_too_deep_is_a_value_error():
+    status, err = in_a_child(
+        "d = {}\ninner = d\nfor _ in range(100000):\n    inner['a'] = {}\n    inner = inner['a']\n"
+        "try:\n    stigmergy.sweep(d)\nexcept ValueError as e:\n    print(e, file=__import__('sys').stderr)\n")
+    assert status == 0, err
+    assert err == "sweep: " + ".".join(["a"] * 65) + (": nested more than 64 levels deep (dicts and lists): at most "
+                                                      "64, as in a file\n")
+    deep = 0
+    for _ in range(70):
+        deep = [deep]
+    with pytest.raises(stigmergy.InputError, match=r"^sweep: seed(\[0\]){64}: nested more than 64 levels deep"):
+        stigmergy.sweep({**MORRIS, "seed": deep})
+
+
+def test_a_file_nested_too_deep_is_a_value_error(tmp_path):
+    deep = tmp_path / "deep.toml"
+    deep.write_text("[" + ".".join(["a"] * 50000) + "]\n")
+    status, err = in_a_child(
+        f"try:\n    stigmergy.sweep({str(deep)!r})\nexcept ValueError as e:\n    print(e, file=__import__('sys').stderr)\n")
+    assert status == 0, err
+    assert err == f"{deep}:1: nested more than 64 levels deep (tables, arrays and the parts of dotted keys count a level each)\n"
 
 
 def test_an_experiment_with_reproduces_report_gives_its_tables():
