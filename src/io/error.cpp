@@ -12,7 +12,31 @@ std::string Problem::line() const {
   return out;
 }
 
+Problem more_problems(std::string where, std::size_t count) {
+  return Problem{std::move(where), "", "", fmt::format("... and {} more problem{}", count, count == 1 ? "" : "s"),
+                 count};
+}
+
 namespace {
+
+// The first kMaxListedProblems problems, then one line counting the rest (with those an earlier list had
+// counted: problems gathered from several errors are capped once).
+std::vector<Problem> capped(std::vector<Problem> problems) {
+  std::vector<Problem> listed;
+  std::size_t more = 0;
+  std::string more_where;
+  for (Problem& p : problems) {
+    if (p.more == 0 && listed.size() < kMaxListedProblems) {
+      listed.push_back(std::move(p));
+      continue;
+    }
+    if (more == 0) more_where = p.where;
+    more += p.more > 0 ? p.more : 1;
+  }
+  if (more > 0) listed.push_back(more_problems(more_where, more));
+  return listed;
+}
+
 std::string join(const std::vector<Problem>& problems) {
   std::string out;
   for (const auto& p : problems) {
@@ -21,25 +45,33 @@ std::string join(const std::vector<Problem>& problems) {
   }
   return out;
 }
+
 }  // namespace
 
-InputError::InputError(std::vector<Problem> problems)
-    : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
+InputError::InputError(Capped c) : std::runtime_error(join(c.problems)), problems_(std::move(c.problems)) {}
+
+InputError::InputError(std::vector<Problem> problems) : InputError(Capped{capped(std::move(problems))}) {}
 
 InputError::InputError(Problem problem) : InputError(std::vector<Problem>{std::move(problem)}) {}
 
 void ProblemList::add(std::string key, std::string value, std::string allowed) {
-  problems_.push_back({where_, std::move(key), std::move(value), std::move(allowed)});
+  keys_.insert(key);
+  if (problems_.size() < kMaxListedProblems)
+    problems_.push_back({where_, std::move(key), std::move(value), std::move(allowed)});
+  else
+    ++more_;
 }
 
-bool ProblemList::has_key(const std::string& key) const {
-  for (const Problem& p : problems_)
-    if (p.key == key) return true;
-  return false;
+void ProblemList::add(const Problem& p) {
+  if (p.more > 0) more_ += p.more;
+  else add(p.key, p.value, p.allowed);
 }
 
 void ProblemList::throw_if_any() const {
-  if (!problems_.empty()) throw InputError(problems_);
+  if (problems_.empty()) return;
+  std::vector<Problem> all = problems_;
+  if (more_ > 0) all.push_back(more_problems(where_, more_));
+  throw InputError(std::move(all));
 }
 
 }  // namespace stigmergy

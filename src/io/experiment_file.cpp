@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdlib>
+#include <map>
 #include <set>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -42,7 +44,10 @@ void check_value(const Experiment& e, const std::string& key, const KeyValue& va
     (void)override_scenario(e.scenario, {{key, value, line}}, e.source);
   } catch (const InputError& error) {
     for (const Problem& p : error.problems()) {
-      if (problems.has_key(p.key)) continue;
+      if (p.more > 0 || problems.has_key(p.key)) {
+        if (p.more > 0) problems.add(p);
+        continue;
+      }
       // A problem with another key (pucks that no longer fit a narrower arena) says which value caused it.
       // A value from a table built in memory (line 0: stigmergy.sweep's dict) has no line to tell them apart.
       const bool own = line > 0 ? p.allowed.find("(line ") != std::string::npos : p.key == key;
@@ -89,6 +94,54 @@ void read_range(const toml::table& range, const std::string& key, Factor& f, Pro
   if (range.contains("levels") && (f.levels < 2 || f.levels > kMaxLevels))
     problems.add(key + ".levels", fmt::format("{}", f.levels),
                  fmt::format("must be an integer in [2, {}]", kMaxLevels) + line_of(*range.get("levels")));
+}
+
+// Each value listed more than once, reported once with its count, at its first repeat: a line per value, not
+// per pair of equal values (1,000 equal values were 499,500 lines), found in n log n.
+void report_repeated_values(const Factor& f, const std::string& fkey, ProblemList& problems) {
+  // The values' indices in KeyValue's order (by type, then value), equal values by their place in the list;
+  // a NaN, never equal to itself, is left out (the scenario's own check refuses it).
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < f.values.size(); ++k) {
+    const double* d = std::get_if<double>(&f.values[k]);
+    if (!d || !std::isnan(*d)) order.push_back(k);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.values[a] < f.values[b]; });
+  struct Repeat {
+    std::size_t first, second, count;
+  };
+  std::vector<Repeat> repeats;
+  for (std::size_t at = 0; at < order.size();) {
+    std::size_t end = at + 1;
+    while (end < order.size() && f.values[order[end]] == f.values[order[at]]) ++end;
+    if (end - at > 1) repeats.push_back({order[at], order[at + 1], end - at});
+    at = end;
+  }
+  std::sort(repeats.begin(), repeats.end(), [](const Repeat& a, const Repeat& b) { return a.second < b.second; });
+  for (const Repeat& r : repeats)
+    problems.add(fmt::format("{}.values[{}]", fkey, r.second + 1), to_string(f.values[r.second]),
+                 fmt::format("is listed {} (first as values[{}]): give each value once (line {})",
+                             r.count == 2 ? std::string("twice") : fmt::format("{} times", r.count), r.first + 1,
+                             f.value_lines[r.second]));
+}
+
+// A product of counts as a decimal, exactly (a grid of 64 factors of 10,000 values has 10^256 points), for
+// the message that refuses it.
+std::string exact_product(const std::vector<std::size_t>& counts) {
+  std::vector<std::uint32_t> digits{1};  // base 10^9, least significant first
+  for (const std::size_t n : counts) {
+    // n is at most a factor's 10,000 values (or 640,001 points of one-at-a-time): no product overflows.
+    std::uint64_t carry = 0;
+    for (std::uint32_t& d : digits) {
+      const std::uint64_t x = static_cast<std::uint64_t>(d) * n + carry;
+      d = static_cast<std::uint32_t>(x % 1000000000u);
+      carry = x / 1000000000u;
+    }
+    for (; carry > 0; carry /= 1000000000u) digits.push_back(static_cast<std::uint32_t>(carry % 1000000000u));
+  }
+  std::string out = fmt::format("{}", digits.back());
+  for (std::size_t i = digits.size() - 1; i-- > 0;) out += fmt::format("{:09}", digits[i]);
+  return out;
 }
 
 }  // namespace
@@ -215,7 +268,12 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
       problems.add(fkey, "no values", "give values = [...] or range = { from, to, levels }" + line_of(*t));
     const KeyValue base = scenario_value(e.scenario, f.key);
     f.integer = std::holds_alternative<std::int64_t>(base);
-    if (values) {
+    if (values && values->size() > static_cast<std::size_t>(kMaxLevels)) {
+      // Checked no further: each value is a scenario's check, and no design has a use for more.
+      problems.add(fkey + ".values", fmt::format("{} values", values->size()),
+                   fmt::format("at most {}", kMaxLevels) + line_of(*values));
+      values = nullptr;
+    } else if (values) {
       if (values->empty()) problems.add(fkey + ".values", "[]", "must list at least one value" + line_of(*values));
       for (std::size_t k = 0; k < values->size(); ++k) {
         const toml::node& n = (*values)[k];
@@ -227,11 +285,7 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
         f.values.push_back(*v);
         f.value_lines.push_back(static_cast<int>(n.source().begin.line));
       }
-      for (std::size_t a = 0; a < f.values.size(); ++a)
-        for (std::size_t b = 0; b < a; ++b)
-          if (f.values[a] == f.values[b])
-            problems.add(fmt::format("{}.values[{}]", fkey, a + 1), to_string(f.values[a]),
-                         "is listed twice" + fmt::format(" (line {})", f.value_lines[a]));
+      report_repeated_values(f, fkey, problems);
     } else if (range) {
       read_range(*range, fkey + ".range", f, problems);
       if (!std::holds_alternative<double>(base) && !f.integer)
@@ -248,7 +302,8 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
       if (f.levels >= 2 && f.levels <= kMaxLevels && std::isfinite(f.from) && std::isfinite(f.to)) {
         for (int k = 0; k < f.levels; ++k) {
           const double x = range_value(f, static_cast<double>(k) / (f.levels - 1));
-          f.values.push_back(f.integer ? KeyValue{static_cast<std::int64_t>(std::llround(x))} : KeyValue{x});
+          if (f.integer) f.values.emplace_back(std::in_place_type<std::int64_t>, std::llround(x));
+          else f.values.emplace_back(std::in_place_type<double>, x);
           f.value_lines.push_back(static_cast<int>(range->source().begin.line));
         }
         for (int k = 1; k < f.levels; ++k)
@@ -282,26 +337,32 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
   }
   problems.throw_if_any();
 
-  long long points = 1;
+  // The design's points, as the product of the counts that make it: a grid multiplies every factor's values;
+  // one-at-a-time repeats (1 + the varied values) for each combination of the crossed factors; Morris
+  // repeats trajectories x (screened + 1).
+  std::vector<std::size_t> counts;
   if (e.design == DesignKind::kGrid) {
-    for (const Factor& f : e.factors) points = std::min(points * static_cast<long long>(f.values.size()), kMaxRuns + 1);
+    for (const Factor& f : e.factors) counts.push_back(f.values.size());
   } else if (e.design == DesignKind::kOneAtATime) {
-    long long strata = 1;
+    std::size_t varied = 1;
     for (const Factor& f : e.factors) {
-      if (f.cross) strata *= static_cast<long long>(f.values.size());
-      else points += static_cast<long long>(f.values.size());
+      if (f.cross) counts.push_back(f.values.size());
+      else varied += f.values.size();
     }
-    points = std::min(points * strata, kMaxRuns + 1);
+    counts.push_back(varied);
   } else {
-    long long screened = 0, strata = 1;
+    std::size_t screened = 0;
     for (const Factor& f : e.factors) {
-      if (f.cross) strata *= static_cast<long long>(f.values.size());
+      if (f.cross) counts.push_back(f.values.size());
       else ++screened;
     }
-    points = std::min(strata * e.morris_trajectories * (screened + 1), kMaxRuns + 1);
+    counts.push_back(static_cast<std::size_t>(e.morris_trajectories));
+    counts.push_back(screened + 1);
   }
-  if (points * e.replicates > kMaxRuns)
-    throw InputError(Problem{path, "replicates", fmt::format("{} x {} design points", e.replicates, points),
+  long long runs = e.replicates;  // saturates just past kMaxRuns: the counts are at most 10,000 each
+  for (const std::size_t n : counts) runs = std::min(runs * static_cast<long long>(n), kMaxRuns + 1);
+  if (runs > kMaxRuns)
+    throw InputError(Problem{path, "replicates", fmt::format("{} x {} design points", e.replicates, exact_product(counts)),
                              fmt::format("at most {} runs in one experiment", kMaxRuns)});
   return e;
 }

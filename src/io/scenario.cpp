@@ -1,6 +1,11 @@
 // The scenario's defaults and its validation: every problem reported at once, with key, value and range.
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <numbers>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -24,6 +29,48 @@ bool whole_steps(double interval_s, double dt_s) {
   const double n = std::round(interval_s / dt_s);
   return n >= 1.0 && n < 2e9 && std::abs(n * dt_s - interval_s) <= 1e-9 * std::max(1.0, interval_s);
 }
+
+// An earlier pose that overlaps pose i (centres closer than 2 R), one per pose, in time linear in the poses
+// however they lie: 100,000 poses at one spot were 5 billion pair tests and as many messages. Cells of side
+// R, so that two poses in one cell always overlap: a pose whose cell is taken stops there, and a pose that is
+// the first in its cell looks through the 5 x 5 cells around it, which costs at most 24 times the poses.
+class OverlapFinder {
+ public:
+  OverlapFinder(double radius_m, double arena_m) : r_(radius_m), cell_(std::max(radius_m, arena_m * 1e-9)) {}
+  std::optional<std::size_t> find_and_add(const std::vector<Pose>& poses, std::size_t i) {
+    const Pose& p = poses[i];
+    const std::int64_t cx = cell(p.x_m), cy = cell(p.y_m);
+    std::vector<std::size_t>& own = cells_[{cx, cy}];
+    std::optional<std::size_t> found;
+    auto overlaps = [&](std::size_t j) {
+      return std::hypot(p.x_m - poses[j].x_m, p.y_m - poses[j].y_m) < 2 * r_;
+    };
+    for (std::size_t j : own)
+      if (overlaps(j)) {
+        found = j;
+        break;
+      }
+    if (!found && own.empty()) {
+      const std::int64_t reach = static_cast<std::int64_t>(std::ceil(2 * r_ / cell_));
+      for (std::int64_t dx = -reach; dx <= reach; ++dx)
+        for (std::int64_t dy = -reach; dy <= reach; ++dy) {
+          if (dx == 0 && dy == 0) continue;
+          const auto it = cells_.find({cx + dx, cy + dy});
+          if (it == cells_.end()) continue;
+          for (std::size_t j : it->second)
+            if ((!found || j < *found) && overlaps(j)) found = j;
+        }
+    }
+    own.push_back(i);
+    return found;
+  }
+
+ private:
+  // Inside the arena (checked before), so at most 1e9 cells a side.
+  std::int64_t cell(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_)); }
+  double r_, cell_;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells_;
+};
 
 class Checker {
  public:
@@ -113,22 +160,22 @@ void validate(const Scenario& s) {
         static_cast<int>(s.robots.initial_poses.size()) != s.robots.count)
       problems.add("robots.pose", fmt::format("{} poses", s.robots.initial_poses.size()),
                    fmt::format("must give one pose per robot (robots.count = {})", s.robots.count));
+    OverlapFinder overlaps(R, std::max(s.arena.width_m, s.arena.height_m));
     for (std::size_t i = 0; i < s.robots.initial_poses.size(); ++i) {
       const Pose& p = s.robots.initial_poses[i];
       const std::string key = fmt::format("robots.pose[{}]", i);
       c.number(key + ".theta_deg", p.theta_rad * 180.0 / std::numbers::pi, -1e6, 1e6);
-      if (!(p.x_m >= R && p.x_m <= s.arena.width_m - R))
+      const bool x_ok = p.x_m >= R && p.x_m <= s.arena.width_m - R, y_ok = p.y_m >= R && p.y_m <= s.arena.height_m - R;
+      if (!x_ok)
         problems.add(key + ".x_m", fmt::format("{}", p.x_m),
                      fmt::format("the robot must lie inside the arena: x in [{}, {}]", R, s.arena.width_m - R));
-      if (!(p.y_m >= R && p.y_m <= s.arena.height_m - R))
+      if (!y_ok)
         problems.add(key + ".y_m", fmt::format("{}", p.y_m),
                      fmt::format("the robot must lie inside the arena: y in [{}, {}]", R, s.arena.height_m - R));
-      for (std::size_t j = 0; j < i; ++j) {
-        const Pose& q = s.robots.initial_poses[j];
-        if (std::hypot(p.x_m - q.x_m, p.y_m - q.y_m) < 2 * R)
-          problems.add(key, fmt::format("({}, {})", p.x_m, p.y_m),
-                       fmt::format("overlaps robots.pose[{}]: centres must be at least 2 R = {} m apart", j, 2 * R));
-      }
+      if (!x_ok || !y_ok) continue;
+      if (const std::optional<std::size_t> j = overlaps.find_and_add(s.robots.initial_poses, i))
+        problems.add(key, fmt::format("({}, {})", p.x_m, p.y_m),
+                     fmt::format("overlaps robots.pose[{}]: centres must be at least 2 R = {} m apart", *j, 2 * R));
     }
   }
 

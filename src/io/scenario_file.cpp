@@ -42,7 +42,7 @@ void validate_into(const Scenario& s, ProblemList& problems) {
     validate(s);
   } catch (const InputError& e) {
     for (const Problem& p : e.problems())
-      if (!problems.has_key(p.key)) problems.add(p.key, p.value, p.allowed);
+      if (p.more > 0 || !problems.has_key(p.key)) problems.add(p);
   }
 }
 
