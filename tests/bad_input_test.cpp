@@ -36,6 +36,7 @@ enum class Setup {
   kReadOnlyDir,          // {dir}/ro exists with mode 0555 (the program runs unprivileged when the test is root)
   kExperiment,           // `body` is an experiment file at {file}, which `args` names (no --scenario)
   kScript,               // {dir}/script.txt holds the row's `script` text (stigmergy view --script)
+  kUnreadableScript,     // as kScript, with mode 0000 (the program runs unprivileged when the test is root)
   kNoDisplay,            // the program runs without DISPLAY (stigmergy view)
 };
 
@@ -62,8 +63,96 @@ struct BadInput {
   R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})" \
   "\n"
 
+// `part` n times, joined by `sep`.
+std::string repeated(const std::string& part, int n, const std::string& sep) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += (i ? sep : "") + part;
+  return out;
+}
+
+// Files too large to write out in the table (issue 23): made once, kept for the table's life.
+struct Generated {
+  // toml++ recursed once per part of these and overflowed the stack (exit 139, a segfault in Python).
+  std::string deep_header = "[" + repeated("a", 50000, ".") + "]\n";
+  std::string deep_key = "name = \"deep\"\n" + repeated("a", 50000, ".") + " = 1\n";
+  std::string deep_arrays = "seed = 1\nx = " + std::string(65, '[') + std::string(65, ']') + "\n";
+  std::string deep_inline_tables = "alpha = 1.0\nx = " + repeated("{ a = ", 64, "") + "1" + std::string(64, '}') + "\n";
+  // Each [[array of tables]] under another adds two levels: [[a.a...]] of 33 parts is 66 deep.
+  std::string deep_arrays_of_tables = [] {
+    std::string out;
+    for (int k = 1; k <= 40; ++k) out += "[[" + repeated("a", k, ".") + "]]\n";
+    return out;
+  }();
+  // 1,000 equal values printed 499,500 lines (one per pair).
+  std::string equal_values = "[[factor]]\nkey = \"robots.count\"\nvalues = [" + repeated("5", 1000, ", ") + ",\n  3, 3]\n";
+  std::string too_many_values =
+      "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [" + repeated("0.05", 10001, ", ") + "]\n";
+  std::string unknown_keys = [] {
+    std::string out;
+    for (int i = 0; i < 30; ++i) out += fmt::format("k{:02} = 1\n", i);
+    return out;
+  }();
+  std::string stacked_poses = "[robots]\ncount = 2000\n" + repeated("[[robots.pose]]\nx_m = 0.5\ny_m = 0.5\n", 2000, "");
+  // Five factors of 10,000 levels: 10^20 points, once reported as "1 x 10000001 design points".
+  std::string huge_grid = [] {
+    std::string out = "replicates = 1\n";
+    for (const char* range : {"robots.speed_mps\"\nrange = { from = 0.03, to = 0.09",
+                              "sensors.ir_range_m\"\nrange = { from = 0.01, to = 0.1",
+                              "gripper.scoop_tolerance_m\"\nrange = { from = 0.0, to = 0.01",
+                              "behaviour.turn_rate_radps\"\nrange = { from = 0.5, to = 2.0",
+                              "measure.cluster_distance_m\"\nrange = { from = 0.01, to = 0.1"})
+      out += fmt::format("[[factor]]\nkey = \"{}, levels = 10000 }}\n", range);
+    return out;
+  }();
+};
+
+const Generated& generated() {
+  static const Generated g;
+  return g;
+}
+
+// The lines of the capped lists: the first 20 problems, then the count of the rest.
+std::vector<std::string> unknown_key_lines() {
+  std::vector<std::string> out;
+  for (int i = 0; i < 20; ++i) out.push_back(fmt::format("{{file}}: k{:02} = 1: unknown key (line {})", i, i + 1));
+  out.push_back("{file}: ... and 10 more problems");
+  return out;
+}
+
+std::vector<std::string> stacked_pose_lines() {
+  std::vector<std::string> out;
+  for (int i = 1; i <= 20; ++i)
+    out.push_back(fmt::format("{{file}}: robots.pose[{}] = (0.5, 0.5): overlaps robots.pose[0]: centres must be at "
+                              "least 2 R = 0.072 m apart (line {})",
+                              i, 3 + 3 * i));
+  out.push_back("{file}: ... and 1979 more problems");
+  return out;
+}
+
+#define TOO_DEEP "nested more than 64 levels deep (tables, arrays and the parts of dotted keys count a level each)"
+
 const std::vector<BadInput>& cases() {
+  const Generated& g = generated();
   static const std::vector<BadInput> rows{
+      // Nesting that overflowed toml++'s stack (issue 23): refused before it parses, naming the line.
+      {"TomlDeepDottedHeader", g.deep_header.c_str(), {SWEEP}, {"{file}:1: " TOO_DEEP}, Setup::kExperiment},
+      {"TomlDeepDottedKey", g.deep_key.c_str(), {"run"}, {"{file}:2: " TOO_DEEP}},
+      {"TomlDeepArrays", g.deep_arrays.c_str(), {"run"}, {"{file}:2: " TOO_DEEP}},
+      {"TomlDeepInlineTablesInANetwork", g.deep_inline_tables.c_str(),
+       {"run", "--controller", "immune", "--network", "{file}"}, {"{file}:2: " TOO_DEEP}, Setup::kExperiment},
+      {"TomlDeepArraysOfTables", g.deep_arrays_of_tables.c_str(), {"run"}, {"{file}:33: " TOO_DEEP}},
+      // One line per problem, and at most 20 (issue 23).
+      {"ExperimentEqualValuesOnceWithTheirCount", g.equal_values.c_str(), {SWEEP},
+       {"{file}: factor[1].values[2] = 5: is listed 1000 times (first as values[1]): give each value once (line 3)",
+        "{file}: factor[1].values[1002] = 3: is listed twice (first as values[1001]): give each value once (line 4)"},
+       Setup::kExperiment},
+      {"ExperimentTooManyValues", g.too_many_values.c_str(), {SWEEP},
+       {"{file}: factor[1].values = 10001 values: at most 10000 (line 3)"}, Setup::kExperiment},
+      {"ManyProblemsListTwentyThenTheirCount", g.unknown_keys.c_str(), {"run"}, unknown_key_lines()},
+      {"StackedPosesOneLineEachAndCapped", g.stacked_poses.c_str(), {"run"}, stacked_pose_lines()},
+      {"ExperimentGridOfTenToTheTwentyPoints", g.huge_grid.c_str(), {SWEEP},
+       {"{file}: replicates = 1 x 100000000000000000000 design points: at most 10000000 runs in one experiment"},
+       Setup::kExperiment},
       // Values out of range, with the value as the program printed it.
       {"NegativeRadius",
        "[robots]\nradius_m = -0.01\n",
@@ -577,6 +666,16 @@ const std::vector<BadInput>& cases() {
        Setup::kScript, nullptr, "step 2\njump 5\n"},
       {"ViewScriptMissing", nullptr, {"view", "--script", "{dir}/nothing.txt"},
        {"{dir}/nothing.txt: cannot be read (missing?)"}},
+      // The viewer's paths (issue 23): a directory ran no action and exited 0; /proc/nope was exit 1.
+      {"ViewScriptIsADirectory", nullptr, {"view", "--script", "{dir}"}, {"{dir}: is a directory, not a file"}},
+      {"ViewScriptUnreadable", nullptr, {"view", "--script", "{dir}/script.txt"},
+       {"{dir}/script.txt: cannot be read: Permission denied"}, Setup::kUnreadableScript, nullptr, "step 2\n"},
+      {"ViewScreenshotDirCannotBeMade", nullptr, {"view", "--screenshot-dir", "/proc/nope"},
+       {"--screenshot-dir = /proc/nope: cannot create the directory: No such file or directory"}},
+      {"ViewScreenshotDirIsAFile", nullptr, {"view", "--screenshot-dir", "{dir}/afile"},
+       {"--screenshot-dir = {dir}/afile: a file is in the way: the output must be a directory"}},
+      {"ViewScreenshotDirReadOnly", nullptr, {"view", "--screenshot-dir", "{dir}/ro"},
+       {"--screenshot-dir = {dir}/ro: the directory is not writable: Permission denied"}, Setup::kReadOnlyDir},
       {"ViewBadWindowSize", nullptr, {"view", "--window", "100x5"},
        {"--window = 100x5: WIDTHxHEIGHT in pixels, from 320x240 to 8192x8192"}},
       {"ViewNegativeSpeed", nullptr, {"view", "--speed", "-2"},
@@ -634,6 +733,15 @@ std::string paper_fingerprint() {
   return experiment_fingerprint(reproduce_experiment(o));
 }
 
+// Root reads and writes past any mode: the shell words that run the program as nobody, as a user would be
+// ("" when not root; "skip" when nobody cannot run it).
+std::string unprivileged() {
+  if (::geteuid() != 0) return "";
+  const std::string prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+  if (std::system((prefix + " test -x '" + std::string(STIGMERGY_BINARY) + "'").c_str()) != 0) return "skip";
+  return prefix;
+}
+
 class BadInputTest : public CliTest, public ::testing::WithParamInterface<BadInput> {
  protected:
   void TearDown() override {
@@ -665,6 +773,12 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
     case Setup::kScript:
       write_file(scratch_ / "script.txt", row.script);
       break;
+    case Setup::kUnreadableScript:
+      write_file(scratch_ / "script.txt", row.script);
+      fs::permissions(scratch_ / "script.txt", fs::perms::none);
+      prefix = unprivileged();
+      if (prefix == "skip") GTEST_SKIP() << "root, and the binary cannot be run as nobody (setpriv missing?)";
+      break;
     case Setup::kNoDisplay:
       prefix = "env -u DISPLAY";
       break;
@@ -674,11 +788,9 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
       fs::permissions(scratch_ / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                            fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
       // Root writes into a 0555 directory regardless: run the program as nobody, as a user would be.
-      if (::geteuid() == 0) {
-        prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups";
-        if (std::system((prefix + " test -x '" + std::string(STIGMERGY_BINARY) + "'").c_str()) != 0)
-          GTEST_SKIP() << "root, and the binary cannot be run as nobody (setpriv missing, or its directory closed)";
-      }
+      prefix = unprivileged();
+      if (prefix == "skip")
+        GTEST_SKIP() << "root, and the binary cannot be run as nobody (setpriv missing, or its directory closed)";
       break;
   }
 

@@ -21,9 +21,9 @@ std::string minutes_csv(const std::vector<MinuteRecord>& minutes);
 void append_pucks_csv(std::string& out, const World& w, int minute);
 inline constexpr const char* kPucksCsvHeader = "minute,puck,x_m,y_m,held_by\n";
 
-// Creates the directory if needed; throws InputError when it cannot be made or written. True when it was
-// created here.
-bool prepare_output_dir(const std::string& dir);
+// Creates the directory if needed; throws InputError naming `option` when it cannot be made or written. True
+// when it was created here.
+bool prepare_output_dir(const std::string& dir, const char* option = "--out");
 
 // Writes all of `bytes` to `fd` (retrying short writes and EINTR), then fsyncs it; 0, or the errno of the
 // failure (ENOSPC for a write that makes no progress).

@@ -97,20 +97,20 @@ void append_pucks_csv(std::string& out, const World& w, int minute) {
     fmt::format_to(std::back_inserter(out), "{},{},{},{},{}\n", minute, p, w.puck_x[p], w.puck_y[p], w.puck_holder[p]);
 }
 
-bool prepare_output_dir(const std::string& dir) {
+bool prepare_output_dir(const std::string& dir, const char* option) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError(Problem{"--out", "", dir, "a file is in the way: the output must be a directory"});
+    throw InputError(Problem{option, "", dir, "a file is in the way: the output must be a directory"});
   const bool created = fs::create_directories(dir, ec);
-  if (ec) throw InputError(Problem{"--out", "", dir, fmt::format("cannot create the directory: {}", ec.message())});
+  if (ec) throw InputError(Problem{option, "", dir, fmt::format("cannot create the directory: {}", ec.message())});
   // access() is not enough: root passes it on a read-only file system; a real file is the only sure test.
   const std::string probe = (fs::path(dir) / ".stigmergy-write-test").string();
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
     const int e = errno;
     if (created) fs::remove(dir, ec);
-    throw InputError(Problem{"--out", "", dir, fmt::format("the directory is not writable: {}", std::strerror(e))});
+    throw InputError(Problem{option, "", dir, fmt::format("the directory is not writable: {}", std::strerror(e))});
   }
   ::close(fd);
   ::unlink(probe.c_str());

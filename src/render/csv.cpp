@@ -1,6 +1,9 @@
 #include "render/csv.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -66,10 +69,22 @@ double Csv::number(std::size_t row, int column) const {
 }
 
 std::string read_whole_file(const std::string& path) {
+  // A directory opens as a stream that reads nothing, and a FIFO may never end: both would pass for a file.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw InputError(Problem{path, "", "", "is a directory, not a file"});
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(Problem{path, "", "", "is not a regular file"});
+  errno = 0;
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(Problem{path, "", "", "cannot be read (missing?)"});
+  if (!f) {
+    if (!std::filesystem::exists(status) || errno == 0 || errno == ENOENT)
+      throw InputError(Problem{path, "", "", "cannot be read (missing?)"});
+    throw InputError(Problem{path, "", "", fmt::format("cannot be read: {}", std::strerror(errno))});
+  }
   std::ostringstream text;
   text << f.rdbuf();
+  if (f.bad()) throw InputError(Problem{path, "", "", "cannot be read: a read failed"});
   return text.str();
 }
 

@@ -15,6 +15,7 @@
 
 #include "view/options.hpp"
 #include "stigmergy/error.hpp"
+#include "stigmergy/outputs.hpp"
 #include "stigmergy/staged_output.hpp"
 #include "view/gl/gl.hpp"
 #include "view/gl/viewer.hpp"
@@ -48,14 +49,14 @@ Prepared prepare(const ViewOptions& o) {
     robots = p.scenario->robots.count;
     pucks = p.scenario->pucks.count;
   }
-  std::error_code ec;
-  if (!o.screenshot_dir.empty() && fs::exists(o.screenshot_dir, ec) && !fs::is_directory(o.screenshot_dir, ec))
-    throw InputError(Problem{"--screenshot-dir", "", o.screenshot_dir, "exists and is not a directory"});
   if (!o.script_file.empty()) {
     ScriptContext context{!o.replay_dir.empty(), robots, pucks, !o.screenshot_dir.empty()};
     p.script = load_script(o.script_file, context);
     p.scripted = true;
   }
+  // Last, once everything else is known good: made (if missing) and tried with a file, as --out is, so that
+  // the first screenshot cannot fail on it.
+  if (!o.screenshot_dir.empty()) p.created_screenshot_dir = prepare_output_dir(o.screenshot_dir, "--screenshot-dir");
   return p;
 }
 
@@ -71,7 +72,13 @@ void open_display() {
 
 int view_main(const ViewOptions& options) {
   Prepared prepared = prepare(options);
-  open_display();
+  try {
+    open_display();
+  } catch (const InputError&) {
+    std::error_code ec;
+    if (prepared.created_screenshot_dir) fs::remove(options.screenshot_dir, ec);  // only if still empty
+    throw;
+  }
   struct Terminate {
     ~Terminate() { glfwTerminate(); }
   } terminate;

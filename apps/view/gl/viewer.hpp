@@ -27,6 +27,7 @@ struct Prepared {
   std::unique_ptr<Recording> recording;   // replay
   std::vector<Action> script;
   bool scripted = false;
+  bool created_screenshot_dir = false;  // made by prepare(): removed again if the window cannot open
   int width_px = 1280, height_px = 800;
 };
 
