@@ -294,15 +294,31 @@ TEST_F(PlotTest, MissingGnuplotNamesItsPackage) {
   EXPECT_FALSE(fs::exists(scratch_ / "curves.png"));
 }
 
-TEST_F(PlotTest, RunWithoutFiguresNeedsNoGnuplot) {
+// README: --no-figures skips the figures and the report (issue 23: report.html was written all the same).
+TEST_F(PlotTest, RunWithoutFiguresNeedsNoGnuplotAndWritesNoReport) {
   const fs::path out = scratch_ / "run";
   const std::string command = "PATH=/nonexistent '" + std::string(STIGMERGY_BINARY) +
                               "' run --max-minutes 1 --no-figures --out '" + out.string() + "' >/dev/null 2>&1";
   const int raw = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 0);
-  EXPECT_TRUE(fs::exists(out / "report.html"));
+  EXPECT_TRUE(fs::exists(out / "run.json"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));
   EXPECT_FALSE(fs::exists(out / "curves.png"));
+}
+
+// A run with its figures, then one without into the same directory: the first one's report and curves go,
+// since they would show another run than the files beside them.
+TEST_F(PlotTest, RunWithoutFiguresRemovesAnEarlierRunsReport) {
+  const fs::path out = scratch_ / "run";
+  ASSERT_EQ(run_cli({"run", "--max-minutes", "1", "--out", out.string()}, scratch_).status, 0);
+  ASSERT_TRUE(fs::exists(out / "report.html"));
+  ASSERT_TRUE(fs::exists(out / "curves.png"));
+  const testing::CliResult r = run_cli({"run", "--max-minutes", "1", "--seed", "2", "--no-figures", "--out", out.string()}, scratch_);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "run.json"));
+  for (const char* name : {"report.html", "curves.png", "curves.svg", "curves.gp"})
+    EXPECT_FALSE(fs::exists(out / name)) << name;
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ void PictureOptions::add_to(CLI::App& app) {
                  "robots.csv: every robot at every N-th record (default 1: every minute), and always at the first and "
                  "the last; 0: those two only")
       ->type_name("N");
-  app.add_flag("--no-figures", no_figures, "With --out: do not draw curves.png/svg (gnuplot not needed)");
+  app.add_flag("--no-figures", no_figures, "With --out: do not draw curves.png/svg nor write report.html (gnuplot not needed)");
 }
 
 RunPictures::RunPictures(const PictureOptions& options, const Scenario& s, const std::string& out_dir)
@@ -97,7 +97,8 @@ void RunPictures::attach(RunOptions& run) {
 }
 
 bool is_run_picture(const std::string& name) {
-  static const std::regex kPicture(R"((snapshot-\d+\.(png|svg|pdf))|(curves\.(png|svg|gp))|trajectory\.csv|puck_events\.csv)");
+  static const std::regex kPicture(
+      R"((snapshot-\d+\.(png|svg|pdf))|(curves\.(png|svg|gp))|trajectory\.csv|puck_events\.csv|report\.html)");
   return std::regex_match(name, kPicture);
 }
 
@@ -115,7 +116,8 @@ void RunPictures::write(const RunResult& result, const std::string& out) {
   for (int m : options_.snapshot_minutes)
     if (m > last)
       std::fprintf(stderr, "stigmergy: note: snapshot at minute %d not drawn: the run ended at minute %d\n", m, last);
-  if (!options_.no_figures) write_run_figures(out);
+  if (options_.no_figures) return;  // README: --no-figures skips the figures and the report
+  write_run_figures(out);
   write_report(out);
 }
 
