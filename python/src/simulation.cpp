@@ -193,6 +193,7 @@ std::unique_ptr<Simulation> set_state(const py::tuple& t) {
   sim->run = t[3].cast<std::uint64_t>();
   sim->check_invariants = t[4].cast<bool>();
   sim->controller_name = t[5].cast<std::string>();
+  const std::string saved_name = sim->controller_name;  // python_controller_factory sets it
   if (t[6].is_none()) {
     py::gil_scoped_release nogil;
     sim->world = std::make_unique<World>(restore_world(sim->scenario, world));
@@ -201,6 +202,14 @@ std::unique_ptr<Simulation> set_state(const py::tuple& t) {
     sim->world = std::make_unique<World>(restore_world(sim->scenario, world, make));
     attach_restored_host(*sim);
   }
+  // The name is what `controller` reports: the saved scenario's C++ controller, or "python" with the Python
+  // objects; any other is not a pickle this module wrote.
+  const std::string expected = t[6].is_none() ? sim->scenario.controller : std::string("python");
+  if (saved_name != expected)
+    throw InputError(Problem{"pickled Simulation", "controller", py::repr(t[5]).cast<std::string>(),
+                             fmt::format("must be \"{}\", {}", expected,
+                                         t[6].is_none() ? "the saved scenario's controller"
+                                                        : "since it holds Python controllers")});
   return sim;
 }
 

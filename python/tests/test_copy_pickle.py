@@ -55,6 +55,13 @@ def test_a_corrupt_pickle_is_refused():
         bad.__setstate__((fmt, scenario, world[:-10], *rest))
     with pytest.raises(RuntimeError, match="not a pickled"):
         bad.__setstate__((99, scenario, world, *rest))
+    # Issue 23: a controller's name that the saved scenario does not have was accepted.
+    run, check, _, objects = rest
+    with pytest.raises(stigmergy.InputError,
+                       match=r"^pickled Simulation: controller = 'nope': must be \"rules\", the saved scenario's"):
+        bad.__setstate__((fmt, scenario, world, run, check, "nope", objects))
+    with pytest.raises(stigmergy.InputError, match=r"controller = 'python': must be \"rules\""):
+        bad.__setstate__((fmt, scenario, world, run, check, "python", objects))
     three = stigmergy.Scenario.paper().override({"robots.count": 3})
     with pytest.raises(stigmergy.InputError, match="robot count"):
         bad.__setstate__((fmt, pickle.loads(pickle.dumps(three)).__getstate__(), world, *rest))
