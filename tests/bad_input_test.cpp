@@ -31,7 +31,8 @@ using testing::write_file;
 // What a row needs in the scratch directory before the program runs.
 enum class Setup {
   kNone,
-  kJournal,              // {dir}/res/.journal.jsonl holds the row's `journal` text
+  kJournal,              // {dir}/res/.journal.jsonl holds the row's `journal` text, each line that is a JSON
+                         // object given its checksum (as the program writes it), but lines marked "RAW:"
   kJournalIsADirectory,  // {dir}/res/.journal.jsonl is a directory
   kReadOnlyDir,          // {dir}/ro exists with mode 0555 (the program runs unprivileged when the test is root)
   kExperiment,           // `body` is an experiment file at {file}, which `args` names (no --scenario)
@@ -60,7 +61,7 @@ struct BadInput {
 #define RESUME \
   "reproduce", "--resume", "--runs", "3", "--seed", "5", "--max-minutes", "20", "--no-figures", "--out", "{dir}/res"
 #define HEADER                                                                                            \
-  R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})" \
+  R"({"stigmergy_sweep_journal":2,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})" \
   "\n"
 
 // `part` n times, joined by `sep`.
@@ -432,7 +433,7 @@ const std::vector<BadInput>& cases() {
         "(\"paper\": fingerprint 0123456789abcdef, 6 points x 3 replicates, seed 5, max-minutes 20; now \"paper\": "
         "{fingerprint}, 6 x 3, 5, 20): run without --resume to start again"},
        Setup::kJournal,
-       R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"0123456789abcdef","points":6,"replicates":3,"seed":5,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":2,"experiment":"paper","fingerprint":"0123456789abcdef","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeAnotherSeed",
        nullptr,
@@ -441,7 +442,7 @@ const std::vector<BadInput>& cases() {
         "(\"paper\": fingerprint {fingerprint}, 6 points x 3 replicates, seed 6, max-minutes 20; now \"paper\": "
         "{fingerprint}, 6 x 3, 5, 20): run without --resume to start again"},
        Setup::kJournal,
-       R"({"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":6,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":2,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":6,"max_minutes":20})"
        "\n"},
       {"ResumeAnOlderJournal",
        nullptr,
@@ -449,7 +450,17 @@ const std::vector<BadInput>& cases() {
        {"{dir}/res/.journal.jsonl: line 1 is not a journal line (a journal of an older stigmergy, before the sweep "
         "engine); delete the file or run without --resume"},
        Setup::kJournal,
-       R"({"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
+       R"(RAW:{"stigmergy_reproduce_journal":1,"fingerprint":"{fingerprint}","runs":3,"seed":5,"max_minutes":20})"
+       "\n"},
+      // Version 1, from before the checksums (issue 23): refused, not trusted.
+      {"ResumeAJournalWithoutChecksums",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 1 is not a journal line (a journal of an older stigmergy (version 1), whose "
+        "lines carry no checksum; finish it with the stigmergy that began it); delete the file or run without "
+        "--resume"},
+       Setup::kJournal,
+       R"(RAW:{"stigmergy_sweep_journal":1,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
       {"ResumeAnotherJournalVersion",
        nullptr,
@@ -457,16 +468,23 @@ const std::vector<BadInput>& cases() {
        {"{dir}/res/.journal.jsonl: line 1 is not a journal line (another journal version); delete the file or run "
         "without --resume"},
        Setup::kJournal,
-       R"({"stigmergy_sweep_journal":2,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})"
+       R"({"stigmergy_sweep_journal":3,"experiment":"paper","fingerprint":"{fingerprint}","points":6,"replicates":3,"seed":5,"max_minutes":20})"
        "\n"},
+      {"ResumeALineWithoutItsChecksum",
+       nullptr,
+       {RESUME},
+       {"{dir}/res/.journal.jsonl: line 2 is damaged: it has no checksum (\"check\" last); delete the file or run "
+        "without --resume"},
+       Setup::kJournal,
+       HEADER "RAW:{\"point\":0}\n"},
       {"ResumeCorruptMiddleLine",
        nullptr,
        {RESUME},
        {"{dir}/res/.journal.jsonl: line 2 is not a journal line ([json.exception.parse_error.101] parse error at line "
-        "1, column 2: syntax error while parsing value - invalid literal; last read: 'no'); delete the file or run "
-        "without --resume"},
+        "1, column 3: syntax error while parsing object key - invalid literal; last read: '{no'; expected string "
+        "literal); delete the file or run without --resume"},
        Setup::kJournal,
-       HEADER "not a journal line\n"
+       HEADER "{not a journal line}\n"
               R"({"point":0})"
               "\n"},
       {"ResumeCorruptWholeLastLine",
@@ -489,7 +507,7 @@ const std::vector<BadInput>& cases() {
       {"ResumeJournalIsADirectory",
        nullptr,
        {RESUME},
-       {"{dir}/res/.journal.jsonl: is not a regular file; delete it or run without --resume"},
+       {"{dir}/res/.journal.jsonl: is not a regular file; delete the file or run without --resume"},
        Setup::kJournalIsADirectory},
       // Experiment files (stigmergy sweep): every problem names the file, the key and the line.
       {"ExperimentMissingFile", nullptr, {"sweep", "{dir}/none.toml", "--out", "{dir}/res"}, {"{dir}/none.toml: no such file"}},
@@ -733,6 +751,18 @@ std::string paper_fingerprint() {
   return experiment_fingerprint(reproduce_experiment(o));
 }
 
+// A journal's text as the program writes it: each line that is an object with its checksum, but those marked
+// "RAW:", which are written as they are (without the mark).
+std::string with_checksums(const std::string& text) {
+  std::string out;
+  for (const std::string& line : lines_of(text)) {
+    if (line.rfind("RAW:", 0) == 0) out += line.substr(4) + "\n";
+    else if (!line.empty() && line.front() == '{') out += checksummed_line(line) + "\n";
+    else out += line + "\n";
+  }
+  return out;
+}
+
 // Root reads and writes past any mode: the shell words that run the program as nobody, as a user would be
 // ("" when not root; "skip" when nobody cannot run it).
 std::string unprivileged() {
@@ -764,7 +794,7 @@ TEST_P(BadInputTest, ExitsWithStatus2AndExactlyTheseLines) {
       break;
     case Setup::kJournal:
       fs::create_directories(scratch_ / "res");
-      write_file(scratch_ / "res" / kReproduceJournal, substitute(row.journal, values));
+      write_file(scratch_ / "res" / kReproduceJournal, with_checksums(substitute(row.journal, values)));
       write_file(scratch_ / "res" / "runs.csv", "an earlier sweep's results\n");
       break;
     case Setup::kJournalIsADirectory:

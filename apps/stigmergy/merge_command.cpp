@@ -28,6 +28,7 @@ int merge_command(const MergeArgs& args) {
   const std::string recipe = shard_recipe(args.dirs.front());
   // The directories made absolute, since the experiment (and its plan) is made where the shards ran.
   MergeOptions o;
+  o.made_from = recipe_inputs(recipe);
   std::error_code ec;
   for (const std::string& d : args.dirs) o.shard_dirs.push_back(fs::absolute(d, ec).string());
   o.out_dir = fs::absolute(args.out_dir, ec).string();

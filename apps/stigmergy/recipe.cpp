@@ -106,6 +106,21 @@ Experiment experiment_from_recipe(const std::string& text, const std::string& wh
   }
 }
 
+std::string recipe_inputs(const std::string& json) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(json);
+    const std::string in = j.value("cwd", std::string());
+    const std::string dir = in.empty() ? std::string() : " in " + in;
+    if (j.value("command", std::string()) == "sweep")
+      return fmt::format("the experiment file {}{}", j.at("file").get<std::string>(), dir);
+    const std::string scenario = j.value("scenario", std::string());
+    return scenario.empty() ? "reproduce's built-in paper scenario"
+                            : fmt::format("reproduce of the scenario file {}{}", scenario, dir);
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
 InRecipeDirectory::InRecipeDirectory(const std::string& json, const std::string& where) {
   std::string dir;
   try {

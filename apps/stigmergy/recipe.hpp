@@ -35,6 +35,10 @@ std::string recipe_json(const ReproduceRecipe& recipe);
 // there, and a design point's network file is read when the plan is made.
 Experiment experiment_from_recipe(const std::string& json, const std::string& where, std::string& command);
 
+// What a recipe makes its experiment from, for messages: "the experiment file g.toml in /dir", or reproduce's
+// scenario ("reproduce of the scenario file s.toml in /dir"). Empty when the JSON cannot be read.
+std::string recipe_inputs(const std::string& json);
+
 // Enters the working directory a recipe was made in, and leaves it again however the scope is left.
 class InRecipeDirectory {
  public:

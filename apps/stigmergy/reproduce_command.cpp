@@ -22,6 +22,7 @@ struct ReproduceArgs {
   int threads = 1;
   std::string out_dir;
   bool resume = false;
+  bool force = false;
   bool figures = true;
   bool check_invariants = kInvariantsByDefault;
   std::string shard;
@@ -45,6 +46,7 @@ int reproduce_command(const ReproduceArgs& args) {
               : shard.count > 0       ? fmt::format("results/shard-{}-of-{}", shard.index, shard.count)
                                       : std::string("results");
   s.resume = args.resume;
+  s.force = args.force;
   s.check_invariants = args.check_invariants;
   // The figures (median and 10-90% bands, a few runs as thin lines) and report.html, from the files just
   // written: the same code as `stigmergy plot DIR`.
@@ -87,6 +89,8 @@ Action add_reproduce_command(CLI::App& app) {
                   "resumes; stigmergy merge writes the results once all N are done")
       ->type_name("K/N");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
+  cmd->add_flag("--force", args->force,
+                "Replace another experiment's results in DIR (refused otherwise): its files are removed first");
   cmd->add_flag("--check-invariants,!--no-check-invariants", args->check_invariants,
                 "Check the world after every step of every run (pucks conserved, robots inside and apart, values "
                 "finite); a violation stops the sweep with the step, robot and values (default: on in Debug builds)");

@@ -25,6 +25,7 @@ struct SweepArgs {
   int threads = 1;
   std::string out_dir;
   bool resume = false;
+  bool force = false;
   std::optional<int> replicates;
   std::optional<int> max_minutes;
   bool figures = true;
@@ -53,6 +54,7 @@ int sweep_command(const SweepArgs& args) {
                         .string()
                   : (std::filesystem::path("results") / s.experiment.name).string();
   s.resume = args.resume;
+  s.force = args.force;
   s.check_invariants = args.check_invariants;
   if (args.figures) s.on_files = [](const std::string& dir) { plot_output_dir(dir, PlotOptions{}); };
   return run_sweep_with_progress(std::move(s), "sweep");
@@ -81,6 +83,8 @@ Action add_sweep_command(CLI::App& app) {
                   "resumes; stigmergy merge writes the results once all N are done")
       ->type_name("K/N");
   cmd->add_flag("--resume", args->resume, "Continue an interrupted sweep from DIR/.journal.jsonl");
+  cmd->add_flag("--force", args->force,
+                "Replace another experiment's results in DIR (refused otherwise): its files are removed first");
   cmd->add_option("--replicates", args->replicates, "Seeded runs per design point (overrides the file)")
       ->type_name("N");
   cmd->add_option("--max-minutes", args->max_minutes,

@@ -127,6 +127,10 @@ struct SweepOptions {
   int threads = 1;
   std::string out_dir;
   bool resume = false;
+  // One experiment per directory: out_dir holding another experiment's results (another journal, or result
+  // files without a journal of this one) is refused, unless `force` removes them first (every file a sweep,
+  // reproduce or run writes; other files are left).
+  bool force = false;
   bool check_invariants = kInvariantsByDefault;
   // Set (by a signal handler) to stop: workers take no new run and abandon the current one at its next
   // minute record; journalled runs are kept.
@@ -183,6 +187,7 @@ struct MergeOptions {
   std::vector<std::string> shard_dirs;
   std::string out_dir;
   std::function<void(const std::string& dir)> on_files;  // as SweepOptions::on_files
+  std::string made_from;  // what the experiment was made again from, for messages ("the experiment file g.toml")
 };
 
 // The recipe kept in the journal of the shard in `dir`; InputError when `dir` holds no shard's journal.

@@ -39,7 +39,7 @@ Experiment experiment_of(const py::object& experiment) {
       py::repr(experiment).cast<std::string>()));
 }
 
-py::dict run_sweep(const py::object& experiment, int jobs, const std::string& out_dir, bool resume,
+py::dict run_sweep(const py::object& experiment, int jobs, const std::string& out_dir, bool resume, bool force,
                    const py::object& replicates, const py::object& max_minutes, const py::object& check_invariants) {
   Experiment e = experiment_of(experiment);
   // The command line's --replicates and --max-minutes, with their checks.
@@ -66,6 +66,7 @@ py::dict run_sweep(const py::object& experiment, int jobs, const std::string& ou
   o.jobs = jobs;
   o.out_dir = out_dir;
   o.resume = resume;
+  o.force = force;
   o.check_invariants = check_invariants.is_none() ? kInvariantsByDefault : check_invariants.cast<bool>();
   // Ctrl-C: Python's handlers run only with the GIL; the progress callback (on this thread, every 0.1 s)
   // checks them and stops the workers, which keep every finished run in the journal.
@@ -107,10 +108,10 @@ py::dict run_sweep(const py::object& experiment, int jobs, const std::string& ou
 
 void bind_sweep(py::module_& m) {
   m.def("_sweep", &run_sweep, py::arg("experiment"), py::arg("jobs"), py::arg("out_dir"), py::arg("resume"),
-        py::arg("replicates"), py::arg("max_minutes"), py::arg("check_invariants"),
+        py::arg("force"), py::arg("replicates"), py::arg("max_minutes"), py::arg("check_invariants"),
         R"doc(
-The engine's sweep (`stigmergy sweep FILE --out OUT_DIR --no-figures`), with the GIL released: the experiment
-(a file's path, or a dict with an experiment file's keys) run into out_dir. Returns the outcome (name, report,
+The engine's sweep (`stigmergy sweep FILE --out OUT_DIR --no-figures [--resume] [--force]`), with the GIL
+released: the experiment (a file's path, or a dict with an experiment file's keys) run into out_dir. Returns the outcome (name, report,
 complete, points, total_runs, resumed_runs, computed_runs, wall_s, jobs). stigmergy.sweep() is the public form.
 )doc");
 }

@@ -106,7 +106,7 @@ def _read_tables(directory: pathlib.Path, report: str) -> Dict[str, pd.DataFrame
 def sweep(experiment: Union[str, "os.PathLike[str]", Mapping[str, Any]], jobs: int = 1,
           out: Union[None, str, "os.PathLike[str]"] = None, resume: bool = False,
           replicates: Optional[int] = None, max_minutes: Optional[int] = None,
-          check_invariants: Optional[bool] = None) -> SweepResult:
+          check_invariants: Optional[bool] = None, force: bool = False) -> SweepResult:
     """Runs an experiment as `stigmergy sweep` does and returns its tables as DataFrames (a SweepResult).
 
     ``experiment`` is an experiment file's path (data/experiments/*.toml), or a dict with the keys such a
@@ -121,17 +121,19 @@ def sweep(experiment: Union[str, "os.PathLike[str]", Mapping[str, Any]], jobs: i
     run it with the GIL released; the results are the same bits for any ``jobs``. ``out`` keeps the files
     (runs.csv, points.csv, ..., and the journal: ``resume=True`` continues an interrupted sweep there, and
     `stigmergy plot OUT` draws the figures); without it they go to a temporary directory that is removed.
+    An ``out`` that holds another experiment's results is refused (InputError) unless ``force`` replaces them,
+    as --force does.
     ``replicates`` and ``max_minutes`` override the experiment's, as --replicates and --max-minutes do. Bad
     input raises InputError with the command line's message; Ctrl-C stops the workers (the runs finished
     so far stay in ``out``'s journal) and raises KeyboardInterrupt.
     """
     if out is not None:
         target = pathlib.Path(os.fspath(out))
-        outcome = _sweep(experiment, jobs, str(target), resume, replicates, max_minutes, check_invariants)
+        outcome = _sweep(experiment, jobs, str(target), resume, force, replicates, max_minutes, check_invariants)
         return SweepResult(outcome, _read_tables(target, outcome["report"]), str(target))
     if resume:
         raise InputError("sweep: resume = True: needs out=, the directory of the interrupted sweep")
     with tempfile.TemporaryDirectory(prefix="stigmergy-sweep-") as scratch:
         target = pathlib.Path(scratch) / "out"
-        outcome = _sweep(experiment, jobs, str(target), False, replicates, max_minutes, check_invariants)
+        outcome = _sweep(experiment, jobs, str(target), False, False, replicates, max_minutes, check_invariants)
         return SweepResult(outcome, _read_tables(target, outcome["report"]), None)

@@ -153,6 +153,18 @@ def test_wrong_types_are_type_errors():
         stigmergy.sweep(MORRIS, jobs="two")
 
 
+def test_another_experiments_out_is_refused_unless_forced(tmp_path):
+    out = tmp_path / "out"
+    stigmergy.sweep(MORRIS, out=out)
+    assert (out / "effects.csv").exists()
+    grid = {"name": "g", "replicates": 1, "max_minutes": 2, "factor": [{"key": "controller", "values": ["rules"]}]}
+    with pytest.raises(stigmergy.InputError, match=r"^--out = .*: holds another experiment's results \(\"screen\""):
+        stigmergy.sweep(grid, out=out)
+    assert (out / "effects.csv").exists()
+    result = stigmergy.sweep(grid, out=out, force=True)
+    assert result.effects is None and not (out / "effects.csv").exists()
+
+
 def in_a_child(code):
     """Runs `code` in a fresh interpreter (so that a crash fails this test alone); its status and stderr."""
     p = subprocess.run([sys.executable, "-c", "import stigmergy\n" + code], capture_output=True, text=True, timeout=120)

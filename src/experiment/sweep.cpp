@@ -3,6 +3,7 @@
 // together.
 #include "stigmergy/sweep.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -12,6 +13,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "experiment/rank_runner.hpp"
@@ -169,8 +171,36 @@ SweepOutcome sweep(const SweepOptions& o) {
   const char* resume_key = o.resume ? "--resume" : "--shard";
   SweepRuns runs(points, std::vector<SweepRun>(e.replicates));
   std::uint64_t keep_bytes = 0;
-  if (resume && std::filesystem::exists(journal_path)) {
-    JournalContents journal = read_journal(journal_path);
+  // One experiment per directory: another's journal, or result files beside no journal of this one, are not
+  // written over (its effects.csv would stay beside this one's files, and plot would draw it) unless --force
+  // removes them first. Under --resume or --shard a journal there, another's or damaged, has its own message
+  // below.
+  const std::optional<JournalHeader> there = read_journal_header(journal_path);
+  const std::vector<std::string> present = result_files(o.out_dir);
+  const bool theirs = there ? !same_sweep(*there, header)
+                            : std::any_of(present.begin(), present.end(),
+                                          [](const std::string& f) { return f != kSweepJournal; });
+  if (theirs && o.force) {
+    for (const std::string& name : present) {
+      std::error_code ec;
+      if (!std::filesystem::remove(std::filesystem::path(o.out_dir) / name, ec) && ec)
+        throw InputError(Problem{"--force", "", o.out_dir, fmt::format("cannot remove {}: {}", name, ec.message())});
+    }
+    note(fmt::format("--force: removed {} files of another experiment from {}", present.size(), o.out_dir));
+  } else if (theirs && (!resume || !std::filesystem::exists(journal_path))) {
+    const std::string whose =
+        there ? fmt::format("another experiment's results (\"{}\", fingerprint {}, {} points x {} replicates{})",
+                            there->experiment, there->fingerprint, there->points, there->replicates,
+                            there->shards > 0 ? fmt::format(", shard {}/{}", there->shard, there->shards) : "")
+              : fmt::format("results that are not this experiment's ({}{}, and no journal of it)",
+                            fmt::join(present.begin(), present.begin() + std::min<std::size_t>(present.size(), 4), ", "),
+                            present.size() > 4 ? ", ..." : "");
+    throw InputError(Problem{"--out", "", o.out_dir,
+                             fmt::format("holds {}: give another --out, or --force to replace them", whose)});
+  }
+  if (resume && !(theirs && o.force) && std::filesystem::exists(journal_path)) {
+    const char* advice = is_shard ? kShardAdvice : kResumeAdvice;
+    JournalContents journal = read_journal(journal_path, advice);
     if (journal.header) {
       const JournalHeader& h = *journal.header;
       if (!same_sweep(h, header)) {
@@ -190,15 +220,12 @@ SweepOutcome sweep(const SweepOptions& o) {
                         is_shard ? ": give this shard another --out, or delete the journal to start it again"
                                  : ": run without --resume to start again")});
       }
-      int ignored = 0;
+      // Every run a point and replicate of this design (and shard), with its seed, plausible, and none twice
+      // with other results: a damaged journal is refused, never half used.
+      const std::size_t lines = journal.runs.size();
+      check_journal_runs(journal, plan, o.shard, journal_path, advice);
+      const std::size_t repeated = lines - journal.runs.size();
       for (SweepRun& r : journal.runs) {
-        if (r.point < 0 || r.point >= points || r.replicate < 0 || r.replicate >= e.replicates ||
-            done[r.point][r.replicate] || r.seed != plan.seeds[r.point][r.replicate] ||
-            !in_shard(plan, o.shard, r.point, r.replicate) ||
-            r.clusters.size() > static_cast<std::size_t>(e.scenario.measure.max_minutes) + 1) {
-          ++ignored;  // a duplicate, or not of this design: never counted twice
-          continue;
-        }
         done[r.point][r.replicate] = true;
         runs[r.point][r.replicate] = std::move(r);
         ++outcome.resumed_runs;
@@ -207,8 +234,9 @@ SweepOutcome sweep(const SweepOptions& o) {
       note(fmt::format("resuming{}: {} of {} runs found in {}{}{}", is_shard ? " shard " + to_string(o.shard) : "",
                        outcome.resumed_runs, outcome.total_runs, journal_path,
                        journal.torn_tail ? "; a torn last line was discarded" : "",
-                       ignored ? fmt::format("; {} journalled runs ignored (duplicate or not of this design)", ignored)
-                               : ""));
+                       repeated ? fmt::format("; {} repeated lines ignored (the same run with the same results)",
+                                              repeated)
+                                : ""));
     } else {
       note(fmt::format("resuming: {} holds no complete header; starting afresh", journal_path));
     }

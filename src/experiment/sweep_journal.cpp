@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "experiment/reproduce_report.hpp"
+#include "experiment/sweep_plan.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 
@@ -20,23 +24,35 @@ namespace stigmergy {
 
 namespace {
 
-constexpr int kJournalVersion = 1;
+// Version 2: every line carries its checksum (version 1's did not, and is refused: see read_journal).
+constexpr int kJournalVersion = 2;
 constexpr const char* kJournalTag = "stigmergy_sweep_journal";
+constexpr std::string_view kCheckKey = "\"check\":\"";
+constexpr std::size_t kCheckDigits = 16;
+
+std::string checksum_of(std::string_view object) { return fmt::format("{:016x}", fnv1a(object)); }
+
+// A member as the journal's writer wrote it: present and of its type (nlohmann's own message otherwise).
+template <typename T>
+T field(const nlohmann::json& j, const char* key) {
+  return j.at(key).get<T>();
+}
 
 SweepRun parse_run(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::runtime_error("not a JSON object");
   SweepRun r;
-  r.point = j.at("point").get<int>();
-  r.replicate = j.at("replicate").get<int>();
-  r.seed = j.at("seed").get<std::uint64_t>();
-  if (!j.at("minutes_to_single_cluster").is_null()) r.minutes_to_single_cluster = j.at("minutes_to_single_cluster").get<int>();
-  r.clusters = j.at("clusters").get<std::vector<int>>();
-  r.largest = j.at("largest").get<std::vector<int>>();
-  r.counters.pickups = j.at("pickups").get<std::int64_t>();
-  r.counters.drops = j.at("drops").get<std::int64_t>();
-  r.counters.wall_contacts = j.at("wall_contacts").get<std::int64_t>();
-  r.counters.robot_contacts = j.at("robot_contacts").get<std::int64_t>();
-  r.steps = j.at("steps").get<std::int64_t>();
-  r.wall_s = j.at("wall_s").get<double>();
+  r.point = field<int>(j, "point");
+  r.replicate = field<int>(j, "replicate");
+  r.seed = field<std::uint64_t>(j, "seed");
+  if (!j.at("minutes_to_single_cluster").is_null()) r.minutes_to_single_cluster = field<int>(j, "minutes_to_single_cluster");
+  r.clusters = field<std::vector<int>>(j, "clusters");
+  r.largest = field<std::vector<int>>(j, "largest");
+  r.counters.pickups = field<std::int64_t>(j, "pickups");
+  r.counters.drops = field<std::int64_t>(j, "drops");
+  r.counters.wall_contacts = field<std::int64_t>(j, "wall_contacts");
+  r.counters.robot_contacts = field<std::int64_t>(j, "robot_contacts");
+  r.steps = field<std::int64_t>(j, "steps");
+  r.wall_s = field<double>(j, "wall_s");
   r.cpu_s = j.value("cpu_s", 0.0);
   if (r.clusters.empty() || r.clusters.size() != r.largest.size())
     throw std::runtime_error("the per-minute records are empty or of unequal length");
@@ -44,19 +60,24 @@ SweepRun parse_run(const nlohmann::json& j) {
 }
 
 JournalHeader parse_header(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::runtime_error("not a JSON object");
   if (j.contains("stigmergy_reproduce_journal"))
     throw std::runtime_error("a journal of an older stigmergy, before the sweep engine");
-  if (j.at(kJournalTag).get<int>() != kJournalVersion) throw std::runtime_error("another journal version");
+  const int version = field<int>(j, kJournalTag);
+  if (version == 1)
+    throw std::runtime_error("a journal of an older stigmergy (version 1), whose lines carry no checksum; finish it "
+                             "with the stigmergy that began it");
+  if (version != kJournalVersion) throw std::runtime_error("another journal version");
   JournalHeader h;
-  h.experiment = j.at("experiment").get<std::string>();
-  h.fingerprint = j.at("fingerprint").get<std::string>();
-  h.points = j.at("points").get<int>();
-  h.replicates = j.at("replicates").get<int>();
-  h.seed = j.at("seed").get<std::uint64_t>();
-  h.max_minutes = j.at("max_minutes").get<int>();
+  h.experiment = field<std::string>(j, "experiment");
+  h.fingerprint = field<std::string>(j, "fingerprint");
+  h.points = field<int>(j, "points");
+  h.replicates = field<int>(j, "replicates");
+  h.seed = field<std::uint64_t>(j, "seed");
+  h.max_minutes = field<int>(j, "max_minutes");
   if (j.contains("shard")) {
-    h.shard = j.at("shard").get<int>();
-    h.shards = j.at("shards").get<int>();
+    h.shard = field<int>(j, "shard");
+    h.shards = field<int>(j, "shards");
     if (h.shards < 1 || h.shard < 1 || h.shard > h.shards) throw std::runtime_error("a shard K/N with K outside [1, N]");
     if (j.contains("recipe")) h.recipe = j.at("recipe").dump();
   }
@@ -67,7 +88,59 @@ JournalHeader parse_header(const nlohmann::json& j) {
   throw InputError(Problem{path, "", "", what});
 }
 
+// A line that JSON or a checksum refused, before parsing: an unchecked version-1 header says what it is.
+std::string header_version_hint(std::string_view line) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.is_object() && (j.contains("stigmergy_reproduce_journal") || j.contains(kJournalTag))) (void)parse_header(j);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string plural(std::int64_t n, const char* one, const char* many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
 }  // namespace
+
+std::string checksummed_line(std::string_view object) {
+  // The object's closing brace is replaced by the check member and the brace: {"a":1} -> {"a":1,"check":"..."}.
+  const std::string sum = checksum_of(object);
+  std::string line(object.substr(0, object.size() - 1));
+  if (object.size() > 2) line += ',';
+  line += kCheckKey;
+  line += sum;
+  line += "\"}";
+  return line;
+}
+
+std::optional<std::string> checked_object(std::string_view line, std::string& why) {
+  const std::size_t tail = kCheckKey.size() + kCheckDigits + 2;  // "check":"<digits>"}
+  if (line.size() < tail + 1 || line.substr(line.size() - 2) != "\"}" ||
+      line.substr(line.size() - tail, kCheckKey.size()) != kCheckKey) {
+    why = "it has no checksum (\"check\" last)";
+    return std::nullopt;
+  }
+  const std::string_view digits = line.substr(line.size() - kCheckDigits - 2, kCheckDigits);
+  const std::size_t before = line.size() - tail;  // just after the separator, or the opening brace
+  std::string object;
+  if (before == 1 && line[0] == '{') {
+    object = "{}";
+  } else if (before >= 2 && line[before - 1] == ',') {
+    object = std::string(line.substr(0, before - 1)) + "}";
+  } else {
+    why = "it has no checksum (\"check\" last)";
+    return std::nullopt;
+  }
+  if (checksum_of(object) != digits) {
+    why = fmt::format("its checksum {} is not that of its content ({}): the line was changed after it was written",
+                      digits, checksum_of(object));
+    return std::nullopt;
+  }
+  return object;
+}
 
 std::string journal_header_line(const JournalHeader& h) {
   nlohmann::ordered_json j;
@@ -83,7 +156,7 @@ std::string journal_header_line(const JournalHeader& h) {
     j["shards"] = h.shards;
     if (!h.recipe.empty()) j["recipe"] = nlohmann::ordered_json::parse(h.recipe);
   }
-  return j.dump() + "\n";
+  return checksummed_line(j.dump()) + "\n";
 }
 
 bool same_sweep(const JournalHeader& a, const JournalHeader& b) {
@@ -108,50 +181,182 @@ std::string journal_run_line(const SweepRun& r) {
   j["cpu_s"] = r.cpu_s;
   j["clusters"] = r.clusters;
   j["largest"] = r.largest;
-  return j.dump() + "\n";
+  return checksummed_line(j.dump()) + "\n";
 }
 
-SweepRun parse_journal_run_line(const std::string& line) { return parse_run(nlohmann::json::parse(line)); }
+SweepRun parse_journal_run_line(const std::string& line) {
+  std::string_view body(line);
+  if (!body.empty() && body.back() == '\n') body.remove_suffix(1);
+  std::string why;
+  const std::optional<std::string> object = checked_object(body, why);
+  if (!object) throw std::runtime_error(why);
+  return parse_run(nlohmann::json::parse(*object));
+}
 
-JournalContents read_journal(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    fail(path, "is not a regular file; delete it or run without --resume");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) fail(path, "cannot be read");
-  std::ostringstream buffer;
-  buffer << f.rdbuf();
-  const std::string text = buffer.str();
+RunLimits run_limits(const Scenario& s) {
+  RunLimits l;
+  l.max_minutes = s.measure.max_minutes;
+  l.pucks = s.pucks.count;
+  l.robots = s.robots.count;
+  l.steps_per_minute = steps_in(s.measure.record_period_s, s.motion.dt_s);
+  return l;
+}
 
+std::string implausible_run(const SweepRun& r, const RunLimits& l) {
+  // run_world's loop: a record at every minute from 0, stopping at the first one with a single cluster of all
+  // the pucks (minutes_to_single_cluster) or at the cap (censored).
+  const auto records = static_cast<std::int64_t>(r.clusters.size());
+  if (r.clusters.empty() || r.largest.size() != r.clusters.size())
+    return "the per-minute records are empty or of unequal length";
+  if (records - 1 > l.max_minutes)
+    return fmt::format("records to minute {}: past the cap of {}", records - 1, plural(l.max_minutes, "minute", "minutes"));
+  for (std::size_t k = 0; k < r.clusters.size(); ++k) {
+    const int c = r.clusters[k], big = r.largest[k];
+    if (c < 1 || c > l.pucks)
+      return fmt::format("clusters = {} at minute {}: outside [1, {}] (the pucks)", c, k, l.pucks);
+    if (big < 1 || big > l.pucks || c - 1 + big > l.pucks)
+      return fmt::format("largest cluster = {} with {} clusters at minute {}: more pucks than the {}", big, c, k,
+                         l.pucks);
+    if (c == 1 && big == l.pucks && k + 1 < r.clusters.size())
+      return fmt::format("one cluster of every puck at minute {}, but the run went on to minute {}", k,
+                         r.clusters.size() - 1);
+  }
+  const bool single = r.clusters.back() == 1 && r.largest.back() == l.pucks;
+  if (r.minutes_to_single_cluster) {
+    const int m = *r.minutes_to_single_cluster;
+    if (m < 0 || m > l.max_minutes)
+      return fmt::format("minutes_to_single_cluster = {}: outside [0, {}] (the cap)", m, l.max_minutes);
+    if (m != records - 1 || !single)
+      return fmt::format("minutes_to_single_cluster = {}, but the records end at minute {} with {}", m, records - 1,
+                         plural(r.clusters.back(), "cluster", "clusters"));
+  } else if (single || records - 1 != l.max_minutes) {
+    return fmt::format("minutes_to_single_cluster = null (censored at the cap of {}), but the records end at "
+                       "minute {} with {}",
+                       l.max_minutes, records - 1, plural(r.clusters.back(), "cluster", "clusters"));
+  }
+  const Counters& n = r.counters;
+  for (const auto& [name, value] : {std::pair<const char*, std::int64_t>{"pickups", n.pickups}, {"drops", n.drops},
+                                    {"wall_contacts", n.wall_contacts}, {"robot_contacts", n.robot_contacts}})
+    if (value < 0) return fmt::format("{} = {}: negative", name, value);
+  if (n.drops > n.pickups || n.pickups - n.drops > std::min(l.robots, l.pucks))
+    return fmt::format("pickups = {}, drops = {}: a robot holds at most one puck ({})", n.pickups, n.drops,
+                       plural(l.robots, "robot", "robots"));
+  if (r.steps != (records - 1) * l.steps_per_minute)
+    return fmt::format("steps = {}: {} recorded make {}", r.steps, plural(records - 1, "minute", "minutes"),
+                       (records - 1) * l.steps_per_minute);
+  if (!std::isfinite(r.wall_s) || r.wall_s < 0 || !std::isfinite(r.cpu_s) || r.cpu_s < 0)
+    return fmt::format("wall_s = {}, cpu_s = {}: not times", r.wall_s, r.cpu_s);
+  return "";
+}
+
+bool same_results(const SweepRun& a, const SweepRun& b) {
+  return a.point == b.point && a.replicate == b.replicate && a.seed == b.seed &&
+         a.minutes_to_single_cluster == b.minutes_to_single_cluster && a.clusters == b.clusters &&
+         a.largest == b.largest && a.counters.pickups == b.counters.pickups && a.counters.drops == b.counters.drops &&
+         a.counters.wall_contacts == b.counters.wall_contacts &&
+         a.counters.robot_contacts == b.counters.robot_contacts && a.steps == b.steps;
+}
+
+JournalContents parse_journal(std::string_view text, const std::string& path, const char* advice) {
   JournalContents c;
   std::size_t start = 0;
   for (int line = 1; start < text.size(); ++line) {
     const std::size_t end = text.find('\n', start);
-    const bool complete = end != std::string::npos;
-    const std::string_view body(text.data() + start, (complete ? end : text.size()) - start);
+    // The last line may be torn by a kill in the middle of its write (a line and its newline go in one write,
+    // so a torn one has no newline): it was never counted as done. A whole line that does not check or parse
+    // is damage, not a kill.
+    if (end == std::string_view::npos) {
+      c.torn_tail = true;
+      break;
+    }
+    const std::string_view body = text.substr(start, end - start);
+    std::string why;
+    const std::optional<std::string> object = checked_object(body, why);
+    if (!object) {
+      const std::string hint = line == 1 ? header_version_hint(body) : "";
+      if (!hint.empty()) fail(path, fmt::format("line 1 is not a journal line ({}); {}", hint, advice));
+      fail(path, fmt::format("line {} is damaged: {}; {}", line, why, advice));
+    }
     try {
-      if (!complete) throw std::runtime_error("no end of line");
-      const nlohmann::json j = nlohmann::json::parse(body);
-      if (line == 1)
+      const nlohmann::json j = nlohmann::json::parse(*object);
+      if (line == 1) {
         c.header = parse_header(j);
-      else
+      } else {
         c.runs.push_back(parse_run(j));
+        c.run_lines.push_back(line);
+      }
       c.valid_bytes = end + 1;
     } catch (const std::exception& e) {
-      // The last line may be torn by a kill in the middle of its write (a line and its newline go in one
-      // write, so a torn one has no newline): it was never counted as done. A whole line that does not parse
-      // is damage, not a kill.
-      if (!complete) {
-        c.torn_tail = true;
-        break;
-      }
-      fail(path, fmt::format("line {} is not a journal line ({}); delete the file or run without --resume", line,
-                             e.what()));
+      fail(path, fmt::format("line {} is not a journal line ({}); {}", line, e.what(), advice));
     }
     start = end + 1;
   }
-  if (!c.header) c.runs.clear();
+  if (!c.header) {
+    c.runs.clear();
+    c.run_lines.clear();
+  }
   return c;
+}
+
+JournalContents read_journal(const std::string& path, const char* advice) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(path, fmt::format("is not a regular file; {}", advice));
+  std::ifstream f(path, std::ios::binary);
+  if (!f) fail(path, "cannot be read");
+  std::ostringstream buffer;
+  buffer << f.rdbuf();
+  return parse_journal(buffer.str(), path, advice);
+}
+
+std::optional<JournalHeader> read_journal_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string first;
+  if (!f || !std::getline(f, first) || f.eof()) return std::nullopt;  // eof: no newline, a torn line
+  std::string why;
+  const std::optional<std::string> object = checked_object(first, why);
+  if (!object) return std::nullopt;
+  try {
+    return parse_header(nlohmann::json::parse(*object));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void check_journal_runs(JournalContents& c, const SweepPlan& plan, const Shard& shard, const std::string& path,
+                        const char* advice) {
+  std::vector<RunLimits> limits;
+  for (const Scenario& s : plan.scenarios) limits.push_back(run_limits(s));
+  // Where each run was first journalled: [point][replicate], 0 for not yet.
+  std::vector<std::vector<int>> seen(plan.points, std::vector<int>(plan.replicates, 0));
+  std::vector<SweepRun> kept;
+  std::vector<int> kept_lines;
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    SweepRun& r = c.runs[i];
+    const int line = c.run_lines[i];
+    auto damaged = [&](const std::string& what) {
+      fail(path, fmt::format("line {} is not a run of this sweep (point {}, replicate {}: {}); {}", line, r.point,
+                             r.replicate, what, advice));
+    };
+    if (r.point < 0 || r.point >= plan.points) damaged(fmt::format("the design has points 0 to {}", plan.points - 1));
+    if (r.replicate < 0 || r.replicate >= plan.replicates)
+      damaged(fmt::format("the design has replicates 0 to {}", plan.replicates - 1));
+    if (r.seed != plan.seeds[r.point][r.replicate])
+      damaged(fmt::format("seed {}, where the plan has {}", r.seed, plan.seeds[r.point][r.replicate]));
+    if (!in_shard(plan, shard, r.point, r.replicate)) damaged(fmt::format("not a run of shard {}", to_string(shard)));
+    if (const std::string why = implausible_run(r, limits[r.point]); !why.empty()) damaged(why);
+    int& first = seen[r.point][r.replicate];
+    if (first > 0) {
+      const auto at = std::find(kept_lines.begin(), kept_lines.end(), first) - kept_lines.begin();
+      if (!same_results(kept[at], r))
+        damaged(fmt::format("journalled on line {} with other results", first));
+      continue;  // the same run twice: once is enough
+    }
+    first = line;
+    kept.push_back(std::move(r));
+    kept_lines.push_back(line);
+  }
+  c.runs = std::move(kept);
+  c.run_lines = std::move(kept_lines);
 }
 
 JournalWriter::JournalWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {

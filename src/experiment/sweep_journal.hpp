@@ -1,18 +1,33 @@
 // The journal of a sweep: one JSON line per finished run, written and fsync'd before the run counts as done,
 // after a header line whose fingerprint ties it to the experiment (every point's scenario, the seeds, the
 // replicates and the cap). A run killed at any moment leaves at worst a torn last line, which reading
-// discards.
+// discards. Every line carries a checksum of its content, and every run is checked against the experiment
+// when it is read back (--resume, merge), so that a line changed afterwards never becomes a result.
 #pragma once
 
 #include <cstdint>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "stigmergy/scenario.hpp"
 #include "stigmergy/world.hpp"
 
 namespace stigmergy {
+
+struct SweepPlan;
+struct Shard;
+
+// --- Lines, for any journal of ours (a sweep's; the calibration's reuses them) ---
+// A journal line is one JSON object whose last member is "check": FNV-1a 64 of the object as written without
+// it, in 16 hex digits. It finds a line changed after it was written (an edit, a bit flipped by a disk), not a
+// forger, who could compute any checksum whose algorithm is public; what a line can say is bounded again by
+// the plausibility checks below.
+std::string checksummed_line(std::string_view json_object);  // "{...}" -> "{...,"check":"..."}" (no newline)
+// The object of a checksummed line without its check member, or empty with `why` saying what is wrong.
+std::optional<std::string> checked_object(std::string_view line, std::string& why);
 
 // One finished run of a sweep, as the journal keeps it: all that the reports need, and each minute's record.
 struct SweepRun {
@@ -47,21 +62,58 @@ struct JournalHeader {
 // The same sweep (or the same shard of it): every field but the recipe.
 bool same_sweep(const JournalHeader& a, const JournalHeader& b);
 
+// Each with its checksum and a newline.
 std::string journal_header_line(const JournalHeader& header);
 std::string journal_run_line(const SweepRun& run);
-// The run of one journal line (as journal_run_line writes it, its newline optional); throws std::exception
-// when it is not one. What an MPI rank sends back to rank 0 for its journal.
+// The run of one journal line (as journal_run_line writes it, its newline optional), its checksum checked;
+// throws std::exception when it is not one. What an MPI rank sends back to rank 0 for its journal.
 SweepRun parse_journal_run_line(const std::string& line);
+
+// --- Plausibility, for any run of a scenario ---
+// What a run of one scenario can have recorded: what its journalled line is checked against.
+struct RunLimits {
+  int max_minutes = 0;               // the cap: a censored run recorded minutes 0 to the cap
+  int pucks = 0;                     // clusters and the largest cluster lie within 1 and this
+  int robots = 0;                    // a robot holds at most one puck: pick-ups - drops lie within 0 and this
+  std::int64_t steps_per_minute = 0;  // steps = (records - 1) x this
+};
+RunLimits run_limits(const Scenario& s);
+// What makes `r` impossible for a run under `limits` ("minutes_to_single_cluster = 5: past the cap of 1
+// minute"), or "" when nothing does.
+std::string implausible_run(const SweepRun& r, const RunLimits& limits);
+// The same results (what the result files are made of; not the timings).
+bool same_results(const SweepRun& a, const SweepRun& b);
 
 struct JournalContents {
   std::optional<JournalHeader> header;  // empty: no complete header line (a fresh start)
   std::vector<SweepRun> runs;
+  std::vector<int> run_lines;     // each run's line in the file (the header is line 1)
   std::uint64_t valid_bytes = 0;  // up to the end of the last good line; the rest is torn
   bool torn_tail = false;
 };
 
-// Throws InputError naming the file and line when a line other than the last is not a journal line.
-JournalContents read_journal(const std::string& path);
+// What the caller's user can do about a damaged journal, for its messages.
+inline constexpr const char* kResumeAdvice = "delete the file or run without --resume";
+inline constexpr const char* kShardAdvice = "delete it to run the shard again";
+inline constexpr const char* kMergeAdvice = "run that shard again into an empty directory";
+
+// The journal's lines, each checked (its checksum, its JSON, its fields); a last line without its newline is
+// torn (a kill in its write) and dropped. Throws InputError naming the file and line, then `advice`, when a
+// whole line is not a journal line; a journal of version 1, from before checksums, is refused too.
+JournalContents read_journal(const std::string& path, const char* advice = kResumeAdvice);
+// The same from the file's text (`path` names it in messages).
+JournalContents parse_journal(std::string_view text, const std::string& path, const char* advice);
+
+// The header of the journal at `path` when its first line is a whole, checked header; empty otherwise (no
+// file, a torn or damaged first line). For telling whose results a directory holds, not for resuming.
+std::optional<JournalHeader> read_journal_header(const std::string& path);
+
+// Checks every run of `c` (whose header is the plan's) against the plan and `shard` ({0, 0}: the whole sweep):
+// a point and replicate of the design, in the shard, with the plan's seed, plausible for its point's scenario
+// (implausible_run), and no run journalled twice with other results; a repeat of the same results is dropped.
+// Throws InputError naming the file, the line and what is wrong, then `advice`.
+void check_journal_runs(JournalContents& c, const SweepPlan& plan, const Shard& shard, const std::string& path,
+                        const char* advice);
 
 // Appends whole lines, each fsync'd before append returns (the newline last, so a torn line has none);
 // thread-safe.

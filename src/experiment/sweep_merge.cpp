@@ -31,7 +31,7 @@ std::optional<JournalContents> read_shard(const std::string& dir, std::vector<Pr
   }
   JournalContents c;
   try {
-    c = read_journal(path);
+    c = read_journal(path, kMergeAdvice);
   } catch (const InputError& e) {
     for (const Problem& p : e.problems()) problems.push_back(p);
     return std::nullopt;
@@ -80,6 +80,8 @@ SweepOutcome merge_shards(const MergeOptions& o) {
   std::vector<Given> shards;
   int count = 0;            // N, of the first shard that has one
   std::string count_dir;    // where it came from
+  std::optional<JournalHeader> first;  // the first shard's, as a whole sweep's: what the others must be
+  bool remade = true;       // the experiment made again is the one the shards ran
   for (const std::string& dir : o.shard_dirs) {
     if (!ec && fs::weakly_canonical(dir, ec) == out)
       problems.push_back({"--out", "", o.out_dir, fmt::format("is the shard {} itself: merge into another directory", dir)});
@@ -88,10 +90,23 @@ SweepOutcome merge_shards(const MergeOptions& o) {
     const JournalHeader& h = *c->header;
     JournalHeader whole = h;
     whole.shard = whole.shards = 0;
-    if (!same_sweep(whole, expected)) {
+    if (!first) {
+      first = whole;
+      // The shards are compared with each other first: an experiment file edited after they ran makes another
+      // experiment than all of them, which is no shard's fault.
+      if (!same_sweep(whole, expected)) {
+        remade = false;
+        problems.push_back({"merge", "", "",
+                            fmt::format("the experiment made again from the shards' recipe ({}) is not the one they "
+                                        "ran ({}; now {}): its files changed after the shards ran; put them back as "
+                                        "they were, or run the shards again",
+                                        o.made_from.empty() ? std::string("the first shard's") : o.made_from,
+                                        describe(whole), describe(expected))});
+      }
+    } else if (!same_sweep(whole, *first)) {
       problems.push_back({dir, "", "",
                           fmt::format("is a shard of another experiment ({}) than the first shard's ({})", describe(h),
-                                      describe(expected))});
+                                      describe(*first))});
       continue;
     }
     if (count == 0) {
@@ -126,17 +141,18 @@ SweepOutcome merge_shards(const MergeOptions& o) {
   SweepRuns runs(plan.points, std::vector<SweepRun>(plan.replicates));
   std::vector<std::vector<bool>> done(plan.points, std::vector<bool>(plan.replicates, false));
   for (Given& g : shards) {
+    if (!remade) break;  // the plan is not the shards': their runs cannot be checked against it
     const Shard shard{g.journal.header->shard, g.journal.header->shards};
     if (by_index[shard.index].size() > 1) continue;  // named above; its runs would overlap
-    int mine = 0, foreign = 0;
+    try {
+      // Each a run of its shard with the plan's seed, plausible, none twice with other results.
+      check_journal_runs(g.journal, plan, shard, journal_of(g.dir), kMergeAdvice);
+    } catch (const InputError& damaged) {
+      for (const Problem& p : damaged.problems()) problems.push_back(p);
+      continue;
+    }
+    int mine = 0;
     for (SweepRun& r : g.journal.runs) {
-      if (r.point < 0 || r.point >= plan.points || r.replicate < 0 || r.replicate >= plan.replicates ||
-          r.seed != plan.seeds[r.point][r.replicate] || !in_shard(plan, shard, r.point, r.replicate) ||
-          r.clusters.size() > static_cast<std::size_t>(e.scenario.measure.max_minutes) + 1) {
-        ++foreign;
-        continue;
-      }
-      if (done[r.point][r.replicate]) continue;  // journalled twice within the shard: resume ignores it too
       done[r.point][r.replicate] = true;
       runs[r.point][r.replicate] = std::move(r);
       ++mine;
@@ -144,9 +160,6 @@ SweepOutcome merge_shards(const MergeOptions& o) {
     const int share = static_cast<int>(shard_tasks(plan, shard, std::vector<std::vector<bool>>(
                                                                      plan.points, std::vector<bool>(plan.replicates, false)))
                                             .size());
-    if (foreign > 0)
-      problems.push_back({journal_of(g.dir), "", "",
-                          fmt::format("holds {} runs that are not of shard {} of this design", foreign, to_string(shard))});
     if (mine < share)
       problems.push_back({g.dir, "", "",
                           fmt::format("shard {} is incomplete: {} of its {} runs; rerun it with the same options (it "

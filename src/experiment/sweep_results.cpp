@@ -1,11 +1,34 @@
 #include "experiment/sweep_results.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <regex>
 
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/staged_output.hpp"
 
 namespace stigmergy {
+
+bool is_result_file(const std::string& name) {
+  // sweep_results, sweep_figures, the reproduce report and figures, report.html, and run --out's files.
+  static const std::regex kResult(
+      R"((design|runs|points|effects|response|claims|claims_map|curves|summary|comparisons|sample_runs|minutes|)"
+      R"(pucks|robots|trajectory|puck_events)\.csv|(summary|run)\.json|claims\.md|report\.html|\.journal\.jsonl|)"
+      R"((response-.+|morris|claims-map|curves|clusters|largest)\.(png|svg|gp|pdf)|snapshot-\d+\.(png|svg|pdf))");
+  return std::regex_match(name, kResult);
+}
+
+std::vector<std::string> result_files(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code ignored;
+    if (it->is_regular_file(ignored) && is_result_file(name)) out.push_back(name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepRuns& runs, const std::string& out_dir,
                         const ResultJournal& journal, const std::function<void(const std::string&)>& on_files) {

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "experiment/sweep_plan.hpp"
 #include "experiment/sweep_report.hpp"
@@ -16,6 +17,14 @@ struct ResultJournal {
   std::string path;
   const std::string* text = nullptr;
 };
+
+// Whether `name` is a file that a sweep, reproduce, merge or run writes into its output directory (tables,
+// figures, the report, the journal, a run's records): what marks a directory as holding results, and what
+// replacing them removes.
+bool is_result_file(const std::string& name);
+
+// The result files in `dir` (is_result_file), by name; none when it does not exist.
+std::vector<std::string> result_files(const std::string& dir);
 
 // Stages the result files of `runs` (every run done) in out_dir, lets on_files add its figures, and moves
 // everything into place together: a failure part way leaves out_dir as it was.
