@@ -4,9 +4,12 @@
 // --resume gives the same files; a command that does not run across ranks is refused under mpirun.
 // Skipped, saying why, when stigmergy was built without MPI (STIGMERGY_MPIEXEC undefined).
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -209,3 +212,85 @@ TEST_F(SweepMpi, AKilledWorkerRankStopsTheJobNamingItAndResumeFinishes) {
 }
 
 }  // namespace
+
+// Issue 23: bad input under mpirun was the right line and exit 2, then Open MPI's MPI_ABORT banner or (3 runs
+// of 6) "ORTE_ERROR_LOG ... Data unpack would read past end of buffer" as the ranks were killed. Now the ranks
+// agree through rank 0, which prints the lines once, and each calls MPI_Finalize and exits 2. mpirun still
+// reports a non-zero status in a box of its own, which `mpirun -q` leaves out: with -q stderr is exactly the
+// line. Under the plain mpirun every case runs three times, since the errors came and went.
+TEST_F(SweepMpi, BadInputIsOneLineAndStatus2OnEveryRankWithoutAnAbort) {
+#ifdef STIGMERGY_MPIEXEC
+  const fs::path bad = scratch_ / "bad.toml";
+  write_file(bad, "desing = \"grid\"\n");
+  write_file(scratch_ / "afile", "not a directory\n");
+  struct Case {
+    const char* name;
+    std::string command;  // each rank's, through sh -c; $R is its rank
+    std::string line;     // the one line of stderr, after "stigmergy: error: "
+  };
+  const std::string binary = std::string("'") + STIGMERGY_BINARY + "'";
+  auto sweep = [&](const fs::path& file, const std::string& out) {
+    return binary + " sweep '" + file.string() + "' --out '" + dir(out) + "' --no-figures --jobs 1";
+  };
+  const std::vector<Case> cases{
+      // Every rank reads the same bad file.
+      {"a bad experiment file", sweep(bad, "res"), bad.string() + ": desing = \"grid\": unknown key (line 1)"},
+      // Only rank 0 writes: only it finds --out unusable, while the others wait for runs.
+      {"an --out only rank 0 uses", sweep(file_, "afile"),
+       "--out = " + dir("afile") + ": a file is in the way: the output must be a directory"},
+      // Only rank 1 cannot read its file (another node's view, say): rank 0 names it.
+      {"a file only rank 1 finds bad",
+       "if [ \"$R\" = 1 ]; then exec " + sweep(bad, "res") + "; else exec " + sweep(file_, "res") + "; fi",
+       "rank 1: " + bad.string() + ": desing = \"grid\": unknown key (line 1)"},
+  };
+  for (const Case& c : cases) {
+    // -q: mpirun's own box about a non-zero status left out; "every": mpirun waits for every rank instead of
+    // killing the others once one has ended non-zero, so that each rank's status is its own. The plain mpirun,
+    // where the noise was, three times.
+    for (const char* variant : {"", "", "", "-q", "every"}) {
+      {
+        const bool quiet = *variant != 0, every = std::string(variant) == "every";
+        fs::remove(scratch_ / "statuses");
+        // Each rank's own exit status, written once it has ended.
+        const std::string per_rank = "R=$OMPI_COMM_WORLD_RANK; (" + c.command + "); s=$?; echo \"$R $s\" >> '" +
+                                     (scratch_ / "statuses").string() + "'; exit $s";
+        std::string line;
+        for (const std::string& w : mpirun(3)) line += "'" + w + "' ";
+        if (quiet) line += "-q ";
+        if (every) line += "--mca orte_abort_on_non_zero_status 0 ";
+        line += "sh -c '" + [&] {
+          std::string quoted;
+          for (char ch : per_rank) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+          return quoted;
+        }() + "' > '" + (scratch_ / "o.txt").string() + "' 2> '" + (scratch_ / "e.txt").string() + "'";
+        const int raw = std::system(line.c_str());
+        ASSERT_TRUE(WIFEXITED(raw)) << c.name;
+        const std::string err = read_file(scratch_ / "e.txt");
+        const std::string what = std::string(c.name) + " (mpirun " + variant + ")";
+        if (quiet) {
+          EXPECT_EQ(err, "stigmergy: error: " + c.line + "\n") << what;
+        } else {
+          EXPECT_EQ(err.rfind("stigmergy: error: " + c.line + "\n", 0), 0u) << what << ": " << err;
+          for (const char* noise : {"MPI_ABORT", "ORTE_ERROR_LOG", "PMIX ERROR", "unpack", "killed"})
+            EXPECT_EQ(err.find(noise), std::string::npos) << what << ": " << noise << " in " << err;
+          std::size_t lines = 0;
+          for (std::size_t at = err.find("stigmergy: error:"); at != std::string::npos;
+               at = err.find("stigmergy: error:", at + 1))
+            ++lines;
+          EXPECT_EQ(lines, 1u) << what << ": " << err;
+        }
+        if (every) {
+          std::vector<std::string> statuses;
+          std::istringstream in(read_file(scratch_ / "statuses"));
+          for (std::string s; std::getline(in, s);) statuses.push_back(s);
+          std::sort(statuses.begin(), statuses.end());
+          EXPECT_EQ(statuses, (std::vector<std::string>{"0 2", "1 2", "2 2"})) << what;
+        } else {
+          EXPECT_EQ(WEXITSTATUS(raw), 2) << what << ": " << err;
+        }
+        EXPECT_FALSE(fs::exists(scratch_ / "res")) << what << ": bad input left a directory";
+      }
+    }
+  }
+#endif
+}

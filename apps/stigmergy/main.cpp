@@ -28,9 +28,18 @@ namespace {
 
 using stigmergy::MpiJob;
 
-// Prints the error lines and ends with `status`. In an MPI job of several ranks, the whole job ends with it
-// (MPI_Abort); a rank other than 0 lets rank 0 speak first, since every rank reads the same input and rank 0's
-// abort then ends it before it repeats the same lines.
+// Bad input: the lines, and status 2. In an MPI job of several ranks every rank ends so, without MPI_Abort:
+// they agree through rank 0, which prints the lines once (MpiJob::end), then each calls MPI_Finalize.
+int bad_input(MpiJob* job, const std::vector<std::string>& lines, int status) {
+  if (job && job->size() > 1) job->end(status, lines);
+  for (const std::string& line : lines) std::fprintf(stderr, "stigmergy: error: %s\n", line.c_str());
+  std::fflush(stderr);
+  return status;
+}
+
+// Prints the error lines and ends with `status`. In an MPI job of several ranks (a rank lost, an internal
+// error), the whole job ends with it (MPI_Abort); a rank other than 0 lets rank 0 speak first, since every rank
+// reads the same input and rank 0's abort then ends it before it repeats the same lines.
 int fail(MpiJob* job, const std::vector<std::string>& lines, int status) {
   const bool several = job && job->size() > 1;
   if (several && job->rank() != 0) std::this_thread::sleep_for(std::chrono::seconds(1));
@@ -106,7 +115,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::vector<std::string> lines;
     for (const Problem& p : e.problems()) lines.push_back(p.line());
-    return fail(job.get(), lines, 2);
+    return bad_input(job.get(), lines, 2);
+  } catch (const JobEnded& e) {
+    return bad_input(job.get(), {}, e.status());
   } catch (const RankLost& e) {
     return fail(job.get(), {e.what()}, 1);
   } catch (const std::exception& e) {

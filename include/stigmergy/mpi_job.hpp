@@ -4,9 +4,11 @@
 // process, so that run, bench, the tests and a sweep on one machine never load or start MPI.
 #pragma once
 
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stigmergy {
 
@@ -31,6 +33,26 @@ class MpiJob {
   virtual std::string describe(int rank) const = 0;
   // Ends every rank of the job at once (MPI_Abort) with this exit status.
   [[noreturn]] virtual void abort(int status) = 0;
+  // Ends the job on bad input without MPI_Abort (whose banner, and Open MPI's errors as the ranks are killed,
+  // would follow the one line): the ranks agree through rank 0 (each tells it, rank 0 tells each), rank 0
+  // prints the lines once (a rank's own when they differ, named), and every rank calls MPI_Finalize and exits
+  // with `status`. `lines` are this rank's problems, or none when it ends because another rank did (JobEnded).
+  [[noreturn]] virtual void end(int status, const std::vector<std::string>& lines) {
+    (void)lines;
+    abort(status);
+    std::_Exit(status);  // not reached: abort does not return
+  }
+};
+
+// This rank stops because another rank of the job met bad input (rank 0's word to a worker, or a worker's to
+// rank 0): the command line ends it with MpiJob::end, printing nothing of its own.
+class JobEnded : public std::runtime_error {
+ public:
+  explicit JobEnded(int status) : std::runtime_error("the job ends on another rank's bad input"), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
 };
 
 // Loads the plugin (STIGMERGY_MPI_PLUGIN, else stigmergy_mpi.so beside the executable), initialises MPI and

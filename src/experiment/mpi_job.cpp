@@ -25,8 +25,10 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -52,6 +54,8 @@ constexpr int kConnectTimeoutMs = 3000;
 constexpr double kPendingPollS = 0.0002;
 // How long messages rung for before a rank's lifeline closed may take to arrive before it counts as lost.
 constexpr int kClosedGraceS = 2;
+// How long the ranks of a job ending on bad input wait for each other's word before they finalize anyway.
+constexpr int kEndTimeoutS = 10;
 
 std::string host_name() {
   char name[256] = {0};
@@ -236,6 +240,12 @@ class MpiLink final : public RankLink {
   }
 
   std::optional<RankMessage> receive() override {
+    if (!early_.empty()) {
+      RankMessage m = std::move(early_.front());
+      early_.pop_front();
+      note_end(m);
+      return m;
+    }
     int from = 0, tag = 0;
     std::size_t size = 0;
     const int found = mpi_->probe(&from, &tag, &size);
@@ -249,7 +259,57 @@ class MpiLink final : public RankLink {
       throw std::runtime_error(fmt::format("MPI_Recv from rank {} failed: {}", from, error_text(code)));
     Peer& p = peers_.at(from);
     if (p.pending > 0) --p.pending;
+    note_end(m);
     return m;
+  }
+
+  // A rank that ends on bad input says so once: kept for end(), whoever reads the message first.
+  void note_end(const RankMessage& m) {
+    if (rank_ == 0 && m.tag == static_cast<int>(RankTag::kEnd) && m.from > 0) ended_[m.from] = m.body;
+    if (rank_ != 0 && m.tag == static_cast<int>(RankTag::kQuit) && m.from == 0) quit_ = true;
+  }
+
+  [[noreturn]] void end(int status, const std::vector<std::string>& lines) override {
+    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(kEndTimeoutS);
+    if (rank_ == 0) {
+      // Every other rank told to end (those that ended on their own wait for it too), and each heard from.
+      for (int r = 1; r < size_; ++r) send(r, static_cast<int>(RankTag::kQuit), std::to_string(status));
+      auto all_heard = [&] {
+        for (int r = 1; r < size_; ++r)
+          if (!ended_.count(r) && !peers_[r].lost) return false;
+        return true;
+      };
+      while (!all_heard() && Clock::now() < deadline) {
+        try {
+          while (receive()) {
+          }
+        } catch (const std::exception&) {
+          break;
+        }
+        (void)wait(0.05);
+      }
+      print_end(lines);
+    } else {
+      std::string body = std::to_string(status);
+      for (const std::string& l : lines) body += "\n" + l;
+      send(0, static_cast<int>(RankTag::kEnd), body);
+      // Rank 0 tells every rank once it ends itself (this one may have heard already: JobEnded): then all
+      // finalize together.
+      while (!quit_ && !peers_[0].lost && Clock::now() < deadline) {
+        try {
+          while (receive()) {
+          }
+        } catch (const std::exception&) {
+          break;
+        }
+        if (!quit_) (void)wait(0.05);
+      }
+    }
+    std::fflush(nullptr);
+    if (joined_) mpi_->finalize();
+    joined_ = false;
+    std::fflush(nullptr);
+    std::_Exit(status);
   }
 
   std::vector<int> wait(double timeout_s) override {
@@ -315,6 +375,25 @@ class MpiLink final : public RankLink {
     return text;
   }
 
+  // Rank 0's lines once, and each other rank's that say something else, named ("rank 2: ..."): a bad file that
+  // every rank read is one line, not one per rank.
+  void print_end(const std::vector<std::string>& own) const {
+    auto print = [](const std::string& who, const std::string& line) {
+      std::fprintf(stderr, "stigmergy: error: %s%s\n", who.c_str(), line.c_str());
+    };
+    for (const std::string& l : own) print("", l);
+    for (const auto& [r, body] : ended_) {
+      std::vector<std::string> theirs;
+      std::istringstream in(body);
+      std::string line;
+      std::getline(in, line);  // the status
+      while (std::getline(in, line)) theirs.push_back(line);
+      if (theirs.empty() || theirs == own) continue;
+      for (const std::string& l : theirs) print(fmt::format("rank {}: ", r), l);
+    }
+    std::fflush(stderr);
+  }
+
   [[noreturn]] void join_failed(const std::string& why) {
     throw RankLost(fmt::format("the MPI job could not start: {}", why));
   }
@@ -378,6 +457,8 @@ class MpiLink final : public RankLink {
         std::string body(size, '\0');
         mpi_->receive(from, tag, body.data(), size);
         if (tag == kTagJoined && from > 0 && from < size_) answers[from] = body.empty() ? "?" : body;
+        // A rank joined on its side may speak already (it ends on bad input, say): kept for receive().
+        else if (from > 0 && from < size_) early_.push_back({from, tag, std::move(body)});
       }
       std::vector<pollfd> fds{{fd, POLLIN, 0}};
       for (int u : unnamed) fds.push_back({u, POLLIN, 0});
@@ -408,10 +489,13 @@ class MpiLink final : public RankLink {
         long pid = 0;
         std::string host;
         line >> r >> pid >> host;
-        if (r >= 1 && r < size_ && peers_[r].fd < 0 && intro.size() == eol + 1) {
+        // After its line, a rank that joined on its side may already ring for a message (one byte each).
+        const std::string after = intro.substr(eol + 1);
+        if (r >= 1 && r < size_ && peers_[r].fd < 0 && after.find_first_not_of('m') == std::string::npos) {
           peers_[r].fd = *it;
           peers_[r].pid = pid;
           peers_[r].host = host;
+          peers_[r].pending += static_cast<int>(after.size());
         } else {
           ::close(*it);  // not one of ours, or one too many
         }
@@ -486,6 +570,9 @@ class MpiLink final : public RankLink {
   int size_;
   std::vector<Peer> peers_;
   std::map<int, std::string> intro_of_;
+  std::map<int, std::string> ended_;  // rank 0: the kEnd of each rank that ended on bad input
+  std::deque<RankMessage> early_;     // rank 0: messages that came while the ranks joined
+  bool quit_ = false;                 // a worker: rank 0 said the job ends (kQuit)
   int wake_fd_ = -1;
   bool joined_ = false;
 };

@@ -41,6 +41,8 @@ enum class RankTag : int {
   kBye = 6,      // r -> 0: stopped; nothing more comes from it
   kFailed = 7,   // r -> 0: a run failed (an invariant, say) with this message
   kSignal = 8,   // r -> 0: it was sent SIGINT or SIGTERM (a job's time limit): stop the whole job
+  kEnd = 9,      // r -> 0: it ends on bad input (MpiJob::end): "status" then its lines, one a line
+  kQuit = 10,    // 0 -> r: the job ends on bad input: end now with this status (MpiJob::end)
 };
 
 }  // namespace stigmergy

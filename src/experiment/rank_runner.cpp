@@ -37,6 +37,14 @@ std::string exception_text(const std::exception_ptr& e) {
   }
 }
 
+// A rank's hello with another fingerprint than rank 0's.
+InputError another_experiment(const RankLink& link, int r, const std::string& theirs, const std::string& ours) {
+  return InputError(Problem{link.describe(r), "", "",
+                            fmt::format("made another experiment (fingerprint {}; rank 0's is {}): every rank must be "
+                                        "started with the same command line and see the same files",
+                                        theirs, ours)});
+}
+
 // Rank 0's view of each other rank.
 struct Remote {
   bool hello = false;  // its fingerprint came back and matched
@@ -49,7 +57,8 @@ struct Remote {
 
 class RankRunner final : public SweepRunner {
  public:
-  RankRunner(RankLink& link, int jobs) : link_(link), jobs_(jobs) {}
+  RankRunner(RankLink& link, int jobs, std::optional<Greeting> greeting)
+      : link_(link), jobs_(jobs), greeting_(std::move(greeting)) {}
 
   RunnerStats run(const std::vector<RunTask>& tasks, const RunnerContext& ctx) override {
     const int size = link_.size();
@@ -62,7 +71,15 @@ class RankRunner final : public SweepRunner {
     stats.workers = jobs_;
     stats.runs_by_rank.assign(size, 0);
 
-    for (int r = 1; r < size; ++r) send(link_, r, RankTag::kHello, ctx.fingerprint);
+    if (greeting_) {
+      for (int r = 1; r < size; ++r) {
+        remotes[r].hello = true;
+        remotes[r].jobs = greeting_->jobs.at(r);
+        stats.workers += remotes[r].jobs;
+      }
+    } else {
+      for (int r = 1; r < size; ++r) send(link_, r, RankTag::kHello, ctx.fingerprint);
+    }
 
     // Rank 0's own threads, on a thread of their own: this one speaks MPI (MPI_THREAD_FUNNELED).
     RunnerContext local = ctx;
@@ -114,11 +131,7 @@ class RankRunner final : public SweepRunner {
           std::string fingerprint;
           in >> fingerprint >> m.jobs;
           if (fingerprint != ctx.fingerprint) {
-            fail(std::make_exception_ptr(InputError(Problem{
-                link_.describe(r), "", "",
-                fmt::format("made another experiment (fingerprint {}; rank 0's is {}): every rank must be started "
-                            "with the same command line and see the same files",
-                            fingerprint, ctx.fingerprint)})));
+            fail(std::make_exception_ptr(another_experiment(link_, r, fingerprint, ctx.fingerprint)));
             return;
           }
           m.hello = true;
@@ -162,6 +175,12 @@ class RankRunner final : public SweepRunner {
         case RankTag::kSignal:
           if (stats.stopped_by.empty()) stats.stopped_by = fmt::format("{} was sent {}", link_.describe(r), msg.body);
           break;
+        case RankTag::kEnd:
+          // Bad input on that rank (a file it cannot read, say): the job ends quietly (MpiJob::end), its lines
+          // printed by rank 0.
+          m.bye = true;
+          fail(std::make_exception_ptr(JobEnded(std::atoi(msg.body.c_str()))));
+          break;
         case RankTag::kBye:
           m.bye = true;
           break;
@@ -173,6 +192,8 @@ class RankRunner final : public SweepRunner {
     Clock::time_point last_tick = Clock::now();
     if (ctx.tick) ctx.tick();
     try {
+      if (greeting_)
+        for (RankMessage& msg : greeting_->early) handle(msg);
       for (;;) {
         while (std::optional<RankMessage> msg = link_.receive()) handle(*msg);
         if (failure) break;
@@ -222,6 +243,7 @@ class RankRunner final : public SweepRunner {
  private:
   RankLink& link_;
   int jobs_;
+  std::optional<Greeting> greeting_;
 };
 
 // A worker rank's runs to do, as rank 0 hands them out; its threads block on it.
@@ -259,7 +281,39 @@ class Inbox final : public TaskSource {
 
 }  // namespace
 
-std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs) { return std::make_unique<RankRunner>(link, jobs); }
+Greeting greet_ranks(RankLink& link, const std::string& fingerprint) {
+  const int size = link.size();
+  Greeting g;
+  g.jobs.assign(size, 0);
+  std::vector<bool> heard(size, false);
+  for (int r = 1; r < size; ++r) send(link, r, RankTag::kHello, fingerprint);
+  auto all_heard = [&] { return std::all_of(heard.begin() + 1, heard.end(), [](bool h) { return h; }); };
+  while (!all_heard()) {
+    while (std::optional<RankMessage> msg = link.receive()) {
+      const int r = msg->from;
+      if (r <= 0 || r >= size) continue;
+      if (msg->tag == static_cast<int>(RankTag::kHello)) {
+        std::istringstream in(msg->body);
+        std::string theirs;
+        in >> theirs >> g.jobs[r];
+        if (theirs != fingerprint) throw another_experiment(link, r, theirs, fingerprint);
+        heard[r] = true;
+      } else if (msg->tag == static_cast<int>(RankTag::kEnd)) {
+        throw JobEnded(std::atoi(msg->body.c_str()));
+      } else {
+        g.early.push_back(std::move(*msg));
+      }
+    }
+    if (all_heard()) break;
+    for (int r : link.wait(kWorkerWaitS))
+      throw RankLost(fmt::format("{} was lost before the sweep began (its lifeline to rank 0 closed)", link.describe(r)));
+  }
+  return g;
+}
+
+std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs, std::optional<Greeting> greeting) {
+  return std::make_unique<RankRunner>(link, jobs, std::move(greeting));
+}
 
 ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
   ServeOutcome outcome;
@@ -271,8 +325,10 @@ ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
   // Rank 0's hello: its fingerprint, answered with ours and our threads.
   bool hello = false;
   while (!hello) {
-    while (std::optional<RankMessage> msg = link.receive())
+    while (std::optional<RankMessage> msg = link.receive()) {
       if (msg->from == 0 && msg->tag == static_cast<int>(RankTag::kHello)) hello = true;
+      if (msg->from == 0 && msg->tag == static_cast<int>(RankTag::kQuit)) throw JobEnded(std::atoi(msg->body.c_str()));
+    }
     if (hello) break;
     if (!link.wait(kWorkerWaitS).empty()) throw lost_rank0();
   }
@@ -339,6 +395,8 @@ ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
           outcome.complete = msg->body == "complete";
           if (!outcome.complete) halt.store(true);
           inbox.close();
+        } else if (msg->tag == static_cast<int>(RankTag::kQuit)) {
+          throw JobEnded(std::atoi(msg->body.c_str()));
         }
       }
       if (stopped && local_done.load()) {

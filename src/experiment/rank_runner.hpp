@@ -5,15 +5,31 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "experiment/rank_link.hpp"
 #include "experiment/sweep_runner.hpp"
 
 namespace stigmergy {
 
+// Rank 0's hello to every other rank and their answers: each rank's worker threads, and what else came
+// meanwhile (a rank asks for runs right after its hello), for the runner to take first.
+struct Greeting {
+  std::vector<int> jobs;  // by rank
+  std::vector<RankMessage> early;
+};
+
+// Rank 0, before it writes anything (the journal, the progress): greets every other rank with its plan's
+// fingerprint and waits for each answer, so that a rank that made another experiment (InputError) or ends on
+// bad input of its own (JobEnded) stops the job before any file is touched. RankLost when a rank is lost.
+Greeting greet_ranks(RankLink& link, const std::string& fingerprint);
+
 // Rank 0's runner: `jobs` threads of its own beside the other ranks'. Throws RankLost naming the rank and its
-// runs when a rank is lost, InputError when a rank made another experiment.
-std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs);
+// runs when a rank is lost, InputError when a rank made another experiment. With a greeting (greet_ranks) the
+// ranks are not greeted again.
+std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs, std::optional<Greeting> greeting = std::nullopt);
 
 struct ServeOutcome {
   bool complete = false;  // rank 0 said the sweep is complete (rather than stopped)

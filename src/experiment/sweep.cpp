@@ -163,6 +163,11 @@ SweepOutcome sweep(const SweepOptions& o) {
     return outcome;
   }
 
+  // Every rank of an MPI job agrees before anything is written: another experiment or another rank's bad input
+  // stops the job here (MpiJob::end), with no journal begun and no progress shown.
+  std::optional<Greeting> greeting;
+  if (link && link->size() > 1) greeting = greet_ranks(*link, plan.fingerprint);
+
   prepare_output_dir(o.out_dir);
   const std::string journal_path = (std::filesystem::path(o.out_dir) / kSweepJournal).string();
   const JournalHeader header = journal_header(e, plan, o.shard, o.recipe);
@@ -269,7 +274,8 @@ SweepOutcome sweep(const SweepOptions& o) {
       o.on_progress({outcome.total_runs, outcome.resumed_runs + pump.durable_lines(), outcome.resumed_runs,
                      seconds_since(start)});
   };
-  const std::unique_ptr<SweepRunner> runner = link ? rank_runner(*link, o.jobs) : thread_runner(o.jobs);
+  const std::unique_ptr<SweepRunner> runner =
+      link ? rank_runner(*link, o.jobs, std::move(greeting)) : thread_runner(o.jobs);
   RunnerStats stats;
   try {
     stats = runner->run(tasks, ctx);
