@@ -58,6 +58,7 @@ tsan:
 clean:
 	rm -rf build build-debug build-sanitize build-tsan build-fuzz
 
-# Bounded libFuzzer runs of the scenario and network parsers (FUZZ_SECONDS per target, default 60).
+# Bounded libFuzzer runs of the scenario, network and experiment parsers and the journal's reader (FUZZ_SECONDS per
+# target, default 60; FUZZ_MERGE=1 adds new inputs to fuzz/corpus/).
 fuzz: deps
 	@scripts/fuzz.sh
