@@ -21,7 +21,8 @@ using stigmergy::testing::CliResult;
 using stigmergy::testing::read_file;
 using stigmergy::testing::write_file;
 
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
+const std::vector<std::string> kSweepFiles{"design.csv",   "runs.csv",         "points.csv",     "effects.csv",
+                                           "response.csv", "main_effects.csv", "interaction.csv"};
 
 constexpr const char* kGrid =
     "name = \"grid\"\nreplicates = 2\nmax_minutes = 12\n"

@@ -27,7 +27,8 @@ using stigmergy::testing::count_lines;
 using stigmergy::testing::read_file;
 using stigmergy::testing::write_file;
 
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
+const std::vector<std::string> kSweepFiles{"design.csv",   "runs.csv",         "points.csv",     "effects.csv",
+                                           "response.csv", "main_effects.csv", "interaction.csv"};
 const std::vector<std::string> kReproduceFiles{"runs.csv",     "curves.csv", "summary.csv",    "comparisons.csv",
                                                "summary.json", "claims.md",  "sample_runs.csv"};
 
@@ -75,7 +76,7 @@ class SweepMpi : public stigmergy::testing::CliTest {
   }
   void expect_same_files(const std::vector<std::string>& names, const std::string& a, const std::string& b) {
     for (const std::string& name : names) {
-      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris and one-at-a-time designs only
+      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris only; main_effects.csv, interaction.csv: grids
         EXPECT_FALSE(fs::exists(scratch_ / b / name)) << b << "/" << name;
         continue;
       }

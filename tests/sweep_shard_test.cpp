@@ -21,7 +21,8 @@ using stigmergy::testing::read_file;
 using stigmergy::testing::write_file;
 
 // The result files (the journal holds each run's wall and CPU time, which no two sweeps share).
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
+const std::vector<std::string> kSweepFiles{"design.csv",   "runs.csv",         "points.csv",     "effects.csv",
+                                           "response.csv", "main_effects.csv", "interaction.csv"};
 
 // 6 points x 2 replicates = 12 runs; shard k/3 holds the runs k-1, k+2, k+5, k+8 of the sweep's order.
 constexpr const char* kGrid =
@@ -55,7 +56,7 @@ class SweepShard : public stigmergy::testing::CliTest {
   void expect_same_files(const std::string& a, const std::string& b) {
     int compared = 0;
     for (const std::string& name : kSweepFiles) {
-      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris and one-at-a-time designs only
+      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris only; main_effects.csv, interaction.csv: grids
         EXPECT_FALSE(fs::exists(scratch_ / b / name)) << b << "/" << name;
         continue;
       }

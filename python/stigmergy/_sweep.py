@@ -15,7 +15,7 @@ from ._stigmergy import InputError, _sweep
 
 # The tables each kind of report writes, in the order the command line lists them (README, "stigmergy sweep").
 _TABLES = {
-    "sweep": ("design", "runs", "points", "effects", "response", "claims"),
+    "sweep": ("design", "runs", "points", "effects", "response", "claims", "main_effects", "interaction"),
     "reproduce": ("runs", "curves", "summary", "comparisons", "sample_runs"),
 }
 
@@ -28,7 +28,8 @@ class SweepResult:
     (Morris designs: mu, mu*, sigma and mu*'s interval per factor and metric) are runs.csv, points.csv and
     effects.csv; ``design``, ``response`` and ``claims`` are design.csv, response.csv and claims.csv. A table
     the experiment does not write is None (``effects`` outside a Morris design). ``tables`` holds every
-    table by name. An experiment with ``report = "reproduce"`` (data/experiments/paper.toml) writes
+    table by name, with a grid's main_effects.csv (each factor ranked by the range of its pooled restricted
+    mean) and interaction.csv (the two ranked first, together). An experiment with ``report = "reproduce"`` (data/experiments/paper.toml) writes
     reproduce's tables instead: runs, curves, summary, comparisons and sample_runs.
     """
 

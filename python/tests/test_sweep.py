@@ -69,7 +69,7 @@ def test_a_file_gives_the_command_lines_files_and_tables(tmp_path):
     result = stigmergy.sweep(experiment, jobs=2, out=tmp_path / "py", replicates=2, max_minutes=12)
     assert result.out_dir == str(tmp_path / "py") and result.name == "grid" and result.report == "sweep"
     assert (result.total_runs, result.computed_runs, result.resumed_runs, result.jobs) == (12, 12, 0, 2)
-    assert sorted(result.tables) == ["design", "points", "response", "runs"]
+    assert sorted(result.tables) == ["design", "interaction", "main_effects", "points", "response", "runs"]
     for name in result.tables:  # the same bytes whatever the threads, and the same as the command line's
         assert (tmp_path / "py" / f"{name}.csv").read_bytes() == (cli / f"{name}.csv").read_bytes(), name
     runs = pd.read_csv(cli / "runs.csv")

@@ -161,32 +161,75 @@ double numeric(const KeyValue& v) {
   return static_cast<double>(std::get<std::int64_t>(v));
 }
 
+// The values of factor f in the order the figures draw them: a numeric factor's sorted, a categorical one's in
+// their listed order (placed at x = 0, 1, 2, ...); one-at-a-time adds the base point's value.
+std::vector<KeyValue> drawn_values(const Experiment& e, const Design& d, int f) {
+  std::vector<KeyValue> values = e.factors[f].values;
+  if (e.design == DesignKind::kOneAtATime) {
+    const KeyValue base = d.points.front().values[f];
+    if (std::find(values.begin(), values.end(), base) == values.end()) values.push_back(base);
+  }
+  if (std::all_of(values.begin(), values.end(), is_numeric))
+    std::stable_sort(values.begin(), values.end(),
+                     [](const KeyValue& a, const KeyValue& b) { return numeric(a) < numeric(b); });
+  return values;
+}
+
+// The runs at each value of factor f, pooled by group: group -> per drawn value -> runs, groups in the order
+// of their first point. `group_of` names a point's group ("" leaves the point out).
+struct Pooled {
+  std::vector<std::string> groups;
+  std::map<std::string, std::vector<std::vector<const SweepRun*>>> runs;
+};
+template <typename GroupOf>
+Pooled pool_runs(const Design& d, const SweepRuns& runs, int f, const std::vector<KeyValue>& values,
+                 const GroupOf& group_of) {
+  Pooled out;
+  for (const DesignPoint& p : d.points) {
+    const std::string group = group_of(p);
+    if (group.empty()) continue;
+    auto [it, fresh] = out.runs.try_emplace(group, values.size());
+    if (fresh) out.groups.push_back(group);
+    const std::size_t v = std::find(values.begin(), values.end(), p.values[f]) - values.begin();
+    for (const SweepRun& r : runs[p.index]) it->second[v].push_back(&r);
+  }
+  return out;
+}
+
+constexpr const char* kResponseHeader =
+    "factor,value,x,group,runs,completed,share_completed,median_minutes,median_ci_low,median_ci_high,"
+    "rmst_minutes,rmst_ci_low,rmst_ci_high\n";
+
+// The rows of response.csv's columns for factor f, one per group and value with runs.
+void response_rows(std::string& out, const Experiment& e, int f, const std::vector<KeyValue>& values,
+                   const Pooled& pooled) {
+  const int cap = e.scenario.measure.max_minutes;
+  const bool numeric_factor = std::all_of(values.begin(), values.end(), is_numeric);
+  for (const std::string& group : pooled.groups)
+    for (std::size_t v = 0; v < values.size(); ++v) {
+      const std::vector<const SweepRun*>& at = pooled.runs.at(group)[v];
+      if (at.empty()) continue;
+      const PointStats st = point_stats(at, cap);
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(e.factors[f].key),
+                     csv_field(to_string(values[v])), numeric_factor ? num(numeric(values[v])) : fmt::format("{}", v),
+                     csv_field(group), st.runs, st.completed,
+                     num(st.runs ? static_cast<double>(st.completed) / st.runs : 0.0), num(st.median),
+                     num(st.median_ci.low), num(st.median_ci.high), num(st.rmst.mean), num(st.rmst.ci_low),
+                     num(st.rmst.ci_high));
+    }
+}
+
 // The response to each factor, for the figures: the runs at each of its values pooled into one survival
 // summary. Grid: one line per combination of the other categorical factors, the other numeric factors
-// pooled (a main effect); one-at-a-time: the factor's points and the base point. Categorical values are
-// placed at x = 0, 1, 2, ... in their listed order.
+// pooled (a main effect); one-at-a-time: the factor's points and the base point.
 std::string response_csv(const Experiment& e, const Design& d, const SweepRuns& runs) {
-  const int cap = e.scenario.measure.max_minutes;
-  std::string out =
-      "factor,value,x,group,runs,completed,share_completed,median_minutes,median_ci_low,median_ci_high,"
-      "rmst_minutes,rmst_ci_low,rmst_ci_high\n";
+  std::string out = kResponseHeader;
   const int n = static_cast<int>(e.factors.size());
   for (int f = 0; f < n; ++f) {
-    // The values of factor f in the order to draw them.
-    std::vector<KeyValue> values = e.factors[f].values;
-    if (e.design == DesignKind::kOneAtATime) {
-      const KeyValue base = d.points.front().values[f];
-      if (std::find(values.begin(), values.end(), base) == values.end()) values.push_back(base);
-    }
-    const bool numeric_factor = std::all_of(values.begin(), values.end(), is_numeric);
-    if (numeric_factor)
-      std::stable_sort(values.begin(), values.end(),
-                       [](const KeyValue& a, const KeyValue& b) { return numeric(a) < numeric(b); });
+    const std::vector<KeyValue> values = drawn_values(e, d, f);
     // Groups: the combination of the other categorical factors (grid), or the single line (one-at-a-time).
-    std::vector<std::string> group_names;
-    std::map<std::string, std::vector<std::vector<const SweepRun*>>> pooled;  // group -> per value -> runs
-    for (const DesignPoint& p : d.points) {
-      if (e.design == DesignKind::kOneAtATime && p.varied != f && p.varied != -1) continue;
+    const Pooled pooled = pool_runs(d, runs, f, values, [&](const DesignPoint& p) {
+      if (e.design == DesignKind::kOneAtATime && p.varied != f && p.varied != -1) return std::string();
       std::string group;
       if (e.design == DesignKind::kGrid) {
         for (int k = 0; k < n; ++k) {
@@ -196,24 +239,76 @@ std::string response_csv(const Experiment& e, const Design& d, const SweepRuns& 
         }
       }
       if (group.empty()) group = e.design == DesignKind::kOneAtATime ? "others at the scenario's values" : "all";
-      auto [it, fresh] = pooled.try_emplace(group, values.size());
-      if (fresh) group_names.push_back(group);
-      const std::size_t v = std::find(values.begin(), values.end(), p.values[f]) - values.begin();
-      for (const SweepRun& r : runs[p.index]) it->second[v].push_back(&r);
-    }
-    for (const std::string& group : group_names)
-      for (std::size_t v = 0; v < values.size(); ++v) {
-        const std::vector<const SweepRun*>& at = pooled[group][v];
-        if (at.empty()) continue;
-        const PointStats st = point_stats(at, cap);
-        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(e.factors[f].key),
-                       csv_field(to_string(values[v])), numeric_factor ? num(numeric(values[v])) : fmt::format("{}", v),
-                       csv_field(group), st.runs, st.completed,
-                       num(st.runs ? static_cast<double>(st.completed) / st.runs : 0.0), num(st.median),
-                       num(st.median_ci.low), num(st.median_ci.high), num(st.rmst.mean), num(st.rmst.ci_low),
-                       num(st.rmst.ci_high));
-      }
+      return group;
+    });
+    response_rows(out, e, f, values, pooled);
   }
+  return out;
+}
+
+// A grid's main effects, ranked: each factor's restricted mean to the cap at each of its values, with the runs
+// of every other value of every other factor pooled, and the range of those means. The restricted mean is
+// the metric because a grid has no elementary effects: it is Morris's first metric (rmst_minutes), defined
+// at every value even where no median is reached, and its range is in minutes. The two factors ranked first
+// (with two values or more) make the interaction figure.
+struct MainEffect {
+  int factor = 0;
+  double range = 0.0;
+  std::size_t fastest = 0, slowest = 0;  // indices into the drawn values
+  std::vector<double> rmst;              // per drawn value
+};
+
+std::vector<MainEffect> main_effects(const Experiment& e, const Design& d, const SweepRuns& runs) {
+  std::vector<MainEffect> out;
+  for (int f = 0; f < static_cast<int>(e.factors.size()); ++f) {
+    const std::vector<KeyValue> values = drawn_values(e, d, f);
+    const Pooled pooled = pool_runs(d, runs, f, values, [](const DesignPoint&) { return std::string("all"); });
+    MainEffect m;
+    m.factor = f;
+    for (const std::vector<const SweepRun*>& at : pooled.runs.at("all"))
+      m.rmst.push_back(point_stats(at, e.scenario.measure.max_minutes).rmst.mean);
+    m.fastest = std::min_element(m.rmst.begin(), m.rmst.end()) - m.rmst.begin();
+    m.slowest = std::max_element(m.rmst.begin(), m.rmst.end()) - m.rmst.begin();
+    m.range = m.rmst[m.slowest] - m.rmst[m.fastest];
+    out.push_back(std::move(m));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const MainEffect& a, const MainEffect& b) { return a.range > b.range; });
+  return out;
+}
+
+std::string main_effects_csv(const Experiment& e, const Design& d, const std::vector<MainEffect>& effects) {
+  std::string out =
+      "rank,factor,levels,rmst_range_minutes,fastest_value,fastest_rmst_minutes,slowest_value,slowest_rmst_minutes\n";
+  for (std::size_t r = 0; r < effects.size(); ++r) {
+    const MainEffect& m = effects[r];
+    const std::vector<KeyValue> values = drawn_values(e, d, m.factor);
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{}\n", r + 1, csv_field(e.factors[m.factor].key),
+                   values.size(), num(m.range), csv_field(to_string(values[m.fastest])), num(m.rmst[m.fastest]),
+                   csv_field(to_string(values[m.slowest])), num(m.rmst[m.slowest]));
+  }
+  return out;
+}
+
+// The interaction of the two factors ranked first (with two values or more each): the response to the first
+// at each value of the second, one group per value of the second ("KEY = value"), the runs of every other
+// factor pooled; response.csv's columns, so that the same figure code draws it. Empty when fewer than two
+// factors have two values.
+std::string interaction_csv(const Experiment& e, const Design& d, const SweepRuns& runs,
+                            const std::vector<MainEffect>& effects) {
+  std::vector<int> top;
+  for (const MainEffect& m : effects)
+    if (top.size() < 2 && drawn_values(e, d, m.factor).size() >= 2) top.push_back(m.factor);
+  if (top.size() < 2) return {};
+  const int a = top[0], b = top[1];
+  const std::vector<KeyValue> values = drawn_values(e, d, a), lines = drawn_values(e, d, b);
+  std::string out = kResponseHeader;
+  // Groups in the drawn order of the second factor's values, not in the order of the points.
+  Pooled pooled = pool_runs(d, runs, a, values, [&](const DesignPoint& p) {
+    return e.factors[b].key + " = " + to_string(p.values[b]);
+  });
+  pooled.groups.clear();
+  for (const KeyValue& w : lines) pooled.groups.push_back(e.factors[b].key + " = " + to_string(w));
+  response_rows(out, e, a, values, pooled);
   return out;
 }
 
@@ -309,6 +404,11 @@ SweepFiles make_sweep_files(const Experiment& e, const Design& d, const SweepRun
   f.points_csv = points_csv(e, d, stats);
   if (e.design == DesignKind::kMorris) f.effects_csv = effects_csv(e, d, stats);
   else f.response_csv = response_csv(e, d, runs);
+  if (e.design == DesignKind::kGrid) {
+    const std::vector<MainEffect> effects = main_effects(e, d, runs);
+    f.main_effects_csv = main_effects_csv(e, d, effects);
+    f.interaction_csv = interaction_csv(e, d, runs, effects);
+  }
   if (e.claims) f.claims_csv = claims_csv(e, d, runs);
   return f;
 }

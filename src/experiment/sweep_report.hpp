@@ -21,6 +21,8 @@ struct SweepFiles {
   std::string response_csv; // grid and one-at-a-time: the response to each factor, for the figures
   std::string effects_csv;  // Morris only: mu, mu*, sigma and mu*'s interval per factor and metric
   std::string claims_csv;   // claims = true only: the paper's claims at every combination of the other factors
+  std::string main_effects_csv;  // grid only: each factor's range of the pooled restricted mean, ranked
+  std::string interaction_csv;   // grid only: the two factors ranked first, together (response.csv's columns)
 };
 
 SweepFiles make_sweep_files(const Experiment& e, const Design& d, const SweepRuns& runs);

@@ -33,6 +33,8 @@ void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepR
     if (!files.effects_csv.empty()) write("effects.csv", files.effects_csv);
     if (!files.response_csv.empty()) write("response.csv", files.response_csv);
     if (!files.claims_csv.empty()) write("claims.csv", files.claims_csv);
+    if (!files.main_effects_csv.empty()) write("main_effects.csv", files.main_effects_csv);
+    if (!files.interaction_csv.empty()) write("interaction.csv", files.interaction_csv);
   }
   const fs::path link = dir / kSweepJournal;
   if (journal.text) {
