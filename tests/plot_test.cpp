@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <set>
 #include <string_view>
 #include <utility>
@@ -15,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "render/csv.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/render.hpp"
 
@@ -251,6 +254,204 @@ TEST_F(PlotTest, ReportEmbedsWideSnapshotsScaledDown) {
   ASSERT_EQ(images.size(), 2u);
   EXPECT_EQ(images[1], read_file(out / "snapshot-01.png"));
   EXPECT_EQ(png_size(images[1]).first, 1000);
+}
+
+// ---- A sweep's figures (issue 26): categories named, a median beyond the cap drawn, the claims map's columns
+// named by their factors' values ----
+
+// The texts of a gnuplot SVG with where each is anchored: tick labels, key entries, labels.
+struct SvgText {
+  double x = 0.0, y = 0.0;
+  std::string text;
+};
+std::vector<SvgText> svg_texts(const std::string& svg) {
+  static const std::regex text(R"re(<g transform="translate\(([-0-9.]+),([-0-9.]+)\)[^>]*>\s*<text>([^<]*)</text>)re");
+  std::vector<SvgText> out;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2]), (*it)[3]});
+  return out;
+}
+std::vector<SvgText> svg_texts_equal(const std::string& svg, const std::string& content) {
+  std::vector<SvgText> out;
+  for (const SvgText& t : svg_texts(svg))
+    if (t.text == content) out.push_back(t);
+  return out;
+}
+
+// Where the beyond-cap markers (gnuplot's point type 9, the filled upward triangle: #gpPt8) are drawn.
+std::vector<std::pair<double, double>> svg_triangles(const std::string& svg) {
+  static const std::regex use(R"re(<use xlink:href='#gpPt8' transform='translate\(([-0-9.]+),([-0-9.]+)\))re");
+  std::vector<std::pair<double, double>> out;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), use); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  return out;
+}
+
+// The size an SVG of gnuplot's declares, and the size of the PNG decoded: the same terminal size.
+void expect_png_as_large_as_svg(const fs::path& png, const fs::path& svg) {
+  SCOPED_TRACE(png.string());
+  expect_png_figure(png);
+  std::smatch m;
+  const std::string text = read_file(svg);
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"re(<svg\s+width="(\d+)" height="(\d+)")re")));
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(s), std::stoi(m[1]));
+  EXPECT_EQ(cairo_image_surface_get_height(s), std::stoi(m[2]));
+  cairo_surface_destroy(s);
+}
+
+// A grid with a controller factor, claims = true and a 10-minute cap, which no setting's median reaches.
+constexpr const char* kFigureSweep =
+    "name = \"figures\"\nreplicates = 2\nmax_minutes = 10\nclaims = true\n"
+    "[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [0.05, 0.08]\n"
+    "[[factor]]\nkey = \"sensors.sector_width_deg\"\nvalues = [30, 45]\n"
+    "[[factor]]\nkey = \"controller\"\nvalues = [\"random\", \"rules\", \"immune\"]\n"
+    "[[factor]]\nkey = \"robots.count\"\nvalues = [1, 2]\n";
+
+TEST_F(PlotTest, ASweepsFiguresNameTheirCategoriesAndTheClaimsMapsColumns) {
+  write_file(scratch_ / "figures.toml", kFigureSweep);
+  const fs::path out = scratch_ / "figures";
+  const auto r =
+      run_cli({"sweep", (scratch_ / "figures.toml").string(), "--out", out.string(), "--jobs", "2"}, scratch_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* stem : {"response-controller", "response-robots.count", "response-robots.speed_mps",
+                           "response-sensors.sector_width_deg", "interaction", "claims-map"}) {
+    expect_svg_figure(out / (std::string(stem) + ".svg"));
+    expect_png_as_large_as_svg(out / (std::string(stem) + ".png"), out / (std::string(stem) + ".svg"));
+  }
+
+  // The controller axis names random, rules and immune, left to right, in both panels; nothing else there.
+  const std::string svg = read_file(out / "response-controller.svg");
+  std::vector<double> xs;
+  for (const char* c : {"random", "rules", "immune"}) {
+    const std::vector<SvgText> at = svg_texts_equal(svg, c);
+    ASSERT_EQ(at.size(), 2u) << c;  // panels (a) and (b)
+    xs.push_back(at[0].x);
+  }
+  EXPECT_LT(xs[0], xs[1]);
+  EXPECT_LT(xs[1], xs[2]);
+  for (const char* other : {"0.05", "0.08", "30", "45"}) EXPECT_TRUE(svg_texts_equal(svg, other).empty()) << other;
+  const std::string gp = read_file(out / "response-controller.gp");
+  EXPECT_NE(gp.find("set xtics (\"random\" 0, \"rules\" 1, \"immune\" 2)"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("xtic("), std::string::npos);
+
+  // Every median beyond the cap is a triangle at the cap, over its setting's tick; the key says what it is.
+  const Csv response = read_csv((out / "response.csv").string());
+  int beyond = 0;
+  for (const auto& row : response.rows)
+    beyond += row[response.column("factor")] == "controller" && row[response.column("median_minutes")].empty();
+  ASSERT_EQ(beyond, 3) << "the test wants every controller's median beyond the 10-minute cap";
+  const auto triangles = svg_triangles(svg);
+  ASSERT_EQ(triangles.size(), 3u + 1u);  // and the key's
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(triangles[i].first, xs[i], 1.0);  // one line: no need to set markers side by side
+    EXPECT_NEAR(triangles[i].second, triangles[0].second, 0.01);
+  }
+  EXPECT_EQ(svg_texts_equal(svg, "median beyond the 10-min cap").size(), 1u);
+
+  // The claims map: each column's values under it, an outer factor's once over its block, the group numbers
+  // on top; every column of claims.csv checked.
+  const std::string map = read_file(out / "claims-map.svg");
+  const Csv claims = read_csv((out / "claims.csv").string());
+  const std::vector<std::string> factors{"robots.speed_mps", "sensors.sector_width_deg"};
+  ASSERT_EQ(claims.header[1], factors[0]);
+  ASSERT_EQ(claims.header[2], factors[1]);
+  std::map<int, std::vector<std::string>> values;
+  for (std::size_t i = 0; i < claims.rows.size(); ++i)
+    values[static_cast<int>(claims.number(i, 0))] = {claims.rows[i][1], claims.rows[i][2]};
+  ASSERT_EQ(values.size(), 4u);
+  std::vector<double> column_x;
+  for (const auto& [g, v] : values) {
+    const std::vector<SvgText> number = svg_texts_equal(map, std::to_string(g));
+    ASSERT_EQ(number.size(), 1u) << "group " << g;
+    column_x.push_back(number[0].x);
+  }
+  const double column_w = column_x[1] - column_x[0];
+  ASSERT_GT(column_w, 20.0);
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    const std::vector<SvgText> name = svg_texts_equal(map, factors[k]);
+    ASSERT_EQ(name.size(), 1u) << factors[k];
+    for (const auto& [g, v] : values) {
+      // The block: the columns around g that share its values of this factor and the ones before it.
+      int a = g, b = g;
+      auto same = [&](int h) {
+        return values.count(h) && std::equal(v.begin(), v.begin() + k + 1, values[h].begin());
+      };
+      while (same(a - 1)) --a;
+      while (same(b + 1)) ++b;
+      bool found = false;
+      for (const SvgText& t : svg_texts_equal(map, v[k]))
+        found = found || (std::abs(t.y - name[0].y) < 2.0 && t.x >= column_x[a] - column_w / 2 &&
+                          t.x <= column_x[b] + column_w / 2);
+      EXPECT_TRUE(found) << factors[k] << " = " << v[k] << " under group " << g;
+    }
+  }
+  EXPECT_EQ(svg_texts_equal(map, "robots.speed_mps").size(), 1u);
+  EXPECT_EQ(svg_texts_equal(map, "0.05").size(), 1u) << "the outer factor's value once over its block";
+  EXPECT_EQ(svg_texts_equal(map, "30").size(), 2u) << "the inner factor's under each of its columns";
+  EXPECT_EQ(svg_texts_equal(map, "group (claims.csv)").size(), 1u);
+
+  // The report: the figures in the file's order, each caption saying what it averages over.
+  const std::string html = read_file(out / "report.html");
+  std::size_t at = 0;
+  for (const char* stem : {"response-robots.speed_mps", "response-sensors.sector_width_deg", "response-controller",
+                           "response-robots.count", "interaction", "claims-map"}) {
+    const std::size_t next = html.find(std::string("alt=\"") + stem + "\"", at);
+    ASSERT_NE(next, std::string::npos) << stem << " missing or out of order";
+    at = next;
+  }
+  EXPECT_NE(html.find("It averages over robots.speed_mps, sensors.sector_width_deg and robots.count: each point "
+                      "pools the runs of every value of each. One line: all runs."),
+            std::string::npos);
+  EXPECT_NE(html.find("Here 3 of 3 medians lie beyond the cap."), std::string::npos);
+  EXPECT_NE(html.find("main_effects.csv"), std::string::npos);
+}
+
+// From fixed CSV files: a median beyond the cap is drawn at the cap, for a categorical and a numeric factor;
+// an interval open above ends at the cap; the script alone redraws the picture.
+TEST_F(PlotTest, AMedianBeyondTheCapIsAMarkerAtTheCapNeverAbsent) {
+  write_file(scratch_ / "design.csv", "point,controller,robots.count\n0,rules,1\n1,rules,2\n2,immune,1\n3,immune,2\n");
+  write_file(scratch_ / "points.csv", "point,rmst_tau_minutes\n0,60\n1,60\n2,60\n3,60\n");
+  write_file(scratch_ / "response.csv",
+             "factor,value,x,group,runs,completed,share_completed,median_minutes,median_ci_low,median_ci_high,"
+             "rmst_minutes,rmst_ci_low,rmst_ci_high\n"
+             "controller,rules,0,all,8,6,0.75,20,15,30,25,20,30\n"
+             "controller,immune,1,all,8,1,0.125,,45,,58,55,60\n"
+             "robots.count,1,1,controller = rules,4,3,0.75,30,20,,35,25,45\n"
+             "robots.count,2,2,controller = rules,4,3,0.75,12,10,14,15,12,18\n"
+             "robots.count,1,1,controller = immune,4,0,0,,,,60,60,60\n"
+             "robots.count,2,2,controller = immune,4,1,0.25,,40,,55,50,60\n");
+  write_sweep_figures(scratch_.string());
+  // controller: immune's median is beyond; rules' is not.
+  const std::string c = read_file(scratch_ / "response-controller.svg");
+  const auto ct = svg_triangles(c);
+  ASSERT_EQ(ct.size(), 2u);  // immune's, and the key's
+  ASSERT_EQ(svg_texts_equal(c, "immune").size(), 2u);
+  EXPECT_NEAR(ct[0].first, svg_texts_equal(c, "immune")[0].x, 1.0);
+  EXPECT_EQ(svg_texts_equal(c, "median beyond the 60-min cap").size(), 1u);
+  // robots.count (numeric): immune's two are beyond, each at its value, side by side with rules' slot.
+  const std::string n = read_file(scratch_ / "response-robots.count.svg");
+  const auto nt = svg_triangles(n);
+  ASSERT_EQ(nt.size(), 3u);
+  const double x1 = svg_texts_equal(n, "1").front().x, x2 = svg_texts_equal(n, "2").front().x;
+  EXPECT_NEAR(nt[0].first, x1, 13.0);
+  EXPECT_NEAR(nt[1].first, x2, 13.0);
+  EXPECT_NE(nt[0].first, x1) << "set beside the first line's place";
+  EXPECT_NEAR(nt[0].second, nt[1].second, 0.01);
+  // Open intervals end at the cap; the cap is in view.
+  const std::string gp = read_file(scratch_ / "response-robots.count.gp");
+  EXPECT_NE(gp.find("cap = 60"), std::string::npos);
+  EXPECT_NE(gp.find("or_else(\"median_ci_high\", cap)"), std::string::npos);
+  EXPECT_NE(gp.find("set yrange [0:cap * 1.08]"), std::string::npos);
+  // No claims.csv, no effects.csv, no interaction.csv: those figures are not drawn.
+  EXPECT_FALSE(fs::exists(scratch_ / "claims-map.svg"));
+  EXPECT_FALSE(fs::exists(scratch_ / "interaction.svg"));
+  // The kept script redraws the same picture.
+  const std::string png = read_file(scratch_ / "response-robots.count.png");
+  fs::remove(scratch_ / "response-robots.count.png");
+  ASSERT_EQ(gnuplot_in(scratch_, "response-robots.count.gp"), 0);
+  EXPECT_EQ(read_file(scratch_ / "response-robots.count.png"), png);
 }
 
 TEST_F(PlotTest, SnapshotsWithoutOutIsBadInput) {

@@ -123,8 +123,10 @@ void write_reproduce_figures(const std::string& dir);
 
 // A sweep directory (design.csv, points.csv): response-KEY.{gp,png,svg} for each factor of a grid or
 // one-at-a-time design (median minutes to one cluster and the restricted mean against the value, one line per
-// combination of the other categorical factors), morris.{gp,png,svg} (mu* against sigma per metric), and
-// claims-map.{gp,png,svg} when the sweep judged the paper's claims.
+// combination of the other categorical factors; categories named, a median beyond the cap at the cap),
+// interaction.{gp,png,svg} for a grid's two factors ranked first (interaction.csv), morris.{gp,png,svg} (mu*
+// against sigma per metric), and claims-map.{gp,png,svg} when the sweep judged the paper's claims (each column
+// named by its factors' values).
 void write_sweep_figures(const std::string& dir);
 
 // ---- Output directories ----

@@ -96,6 +96,10 @@ void run_gnuplot(const std::string& dir, const std::string& script) {
 std::string gp_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (c == '\n') {  // a line break in a title: gnuplot's escape in a double-quoted string
+      out += "\\n";
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }

@@ -14,6 +14,7 @@
 #include "render/csv.hpp"
 #include "render/png_preview.hpp"
 #include "render/report_page.hpp"
+#include "render/sweep_figures.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/render.hpp"
@@ -452,30 +453,25 @@ std::string sweep_report(const fs::path& dir) {
       "{} design points; per point the Kaplan-Meier median minutes to one cluster with its 95% interval, the "
       "restricted mean to the cap and the share of runs completed (points.csv; every run in runs.csv).",
       design.rows.size());
-  std::string figures;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("response-", 0) == 0 && e.path().extension() == ".gp") {
-      const std::string stem = e.path().stem().string();
-      figures += figure(dir, stem,
-                        fmt::format("The response to {}: (a) median minutes to one cluster with its 95% interval, (b) "
-                                    "the restricted mean. Redraw: <code>gnuplot {}.gp</code>.",
-                                    escape(stem.substr(9)), escape(stem)));
-    }
-  }
-  if (!figures.empty()) body += "<h2>Responses</h2>\n" + figures;
+  // The figures in the order and with the captions of the code that draws them.
+  std::map<SweepFigureSection, std::string> figures;
+  for (const SweepFigureCaption& c : sweep_figure_captions(dir.string()))
+    figures[c.section] +=
+        figure(dir, c.stem, fmt::format("{} Redraw: <code>gnuplot {}.gp</code>.", escape(c.caption), escape(c.stem)));
+  const std::string& responses = figures[SweepFigureSection::kResponses];
+  const std::string& interaction = figures[SweepFigureSection::kInteraction];
+  if (!responses.empty()) body += "<h2>Responses</h2>\n" + responses;
+  if (fs::exists(dir / "main_effects.csv"))
+    body += "<details><summary>main_effects.csv: each factor ranked by the range of its restricted mean, the runs "
+            "of every other factor pooled</summary>\n" +
+            csv_table(read_csv((dir / "main_effects.csv").string())) + "</details>\n";
+  if (!interaction.empty()) body += "<h2>The two factors that matter most, together</h2>\n" + interaction;
   if (fs::exists(dir / "effects.csv")) {
-    body += "<h2>Morris screening</h2>\n";
-    body += figure(dir, "morris",
-                   "mu* (the mean absolute elementary effect, in the metric's units per unit of the factor's range) "
-                   "against sigma (their spread). Redraw: <code>gnuplot morris.gp</code>.");
+    body += "<h2>Morris screening</h2>\n" + figures[SweepFigureSection::kMorris];
     body += csv_table(read_csv((dir / "effects.csv").string()));
   }
   if (fs::exists(dir / "claims.csv")) {
-    body += "<h2>The paper's claims across the design</h2>\n";
-    body += figure(dir, "claims-map",
-                   "Each claim's verdict at each combination of the other factors (the group column of claims.csv): "
-                   "green holds, grey inconclusive, red does not hold. Redraw: <code>gnuplot claims-map.gp</code>.");
+    body += "<h2>The paper's claims across the design</h2>\n" + figures[SweepFigureSection::kClaims];
     body += "<details><summary>claims.csv</summary>\n" + csv_table(read_csv((dir / "claims.csv").string())) +
             "</details>\n";
   }
