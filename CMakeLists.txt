@@ -95,7 +95,7 @@ set_source_files_properties(src/sense/concentration_detectors.cpp PROPERTIES COM
 target_link_libraries(stigmergy_core PRIVATE ${CMAKE_DL_LIBS})
 
 # The MPI plugin, stigmergy_mpi.so beside the binary: the one file that includes mpi.h and links libmpi. The
-# binary loads it with dlopen only when an MPI launcher started it (src/experiment/mpi_job.cpp), so that run,
+# binary loads it with dlopen only when an MPI launcher started it (src/cluster/mpi_job.cpp), so that run,
 # bench, the tests and a sweep on one machine never load MPI. Without an MPI library the binary is built all
 # the same and says so under mpirun.
 # FindMPI's C component wants the C language; the plugin itself is C++ calling MPI's C interface.

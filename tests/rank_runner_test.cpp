@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/rank_runner.hpp"
+#include "cluster/rank_runner.hpp"
 #include "experiment/sweep_plan.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/sweep.hpp"

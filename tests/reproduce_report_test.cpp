@@ -1,6 +1,6 @@
 // The verdicts of claims.md on synthetic sweeps whose answers are known: which claims hold, which do not,
 // and that a setting that did not run makes the claims that need it "inconclusive (not run)".
-#include "experiment/reproduce_report.hpp"
+#include "report/reproduce_report.hpp"
 
 #include <algorithm>
 #include <string>

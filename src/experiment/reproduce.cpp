@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "experiment/reproduce_report.hpp"
+#include "report/reproduce_report.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/rng.hpp"
 

@@ -14,12 +14,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/rank_runner.hpp"
+#include "cluster/rank_runner.hpp"
 #include "experiment/sweep_journal.hpp"
 #include "experiment/sweep_plan.hpp"
-#include "experiment/sweep_report.hpp"
 #include "experiment/sweep_results.hpp"
 #include "experiment/sweep_runner.hpp"
+#include "report/sweep_report.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/mpi_job.hpp"
 #include "stigmergy/outputs.hpp"

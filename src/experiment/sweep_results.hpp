@@ -6,7 +6,7 @@
 #include <string>
 
 #include "experiment/sweep_plan.hpp"
-#include "experiment/sweep_report.hpp"
+#include "report/sweep_report.hpp"
 
 namespace stigmergy {
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "experiment/mpi_plugin_abi.hpp"
+#include "cluster/mpi_plugin_abi.hpp"
 
 namespace {
 

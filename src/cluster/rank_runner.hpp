@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "experiment/rank_link.hpp"
+#include "cluster/rank_link.hpp"
 #include "experiment/sweep_runner.hpp"
 
 namespace stigmergy {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment/reproduce_report.hpp"
 #include "experiment/sweep_journal.hpp"
+#include "report/reproduce_report.hpp"
 #include "stigmergy/sweep.hpp"
 
 namespace stigmergy {

@@ -1,6 +1,6 @@
 // The result files of a reproduce sweep: per-run table, per-minute curves, survival summary, pairwise
 // comparisons and the verdicts on the paper's four claims (SPEC 7).
-#include "experiment/reproduce_report.hpp"
+#include "report/reproduce_report.hpp"
 
 #include <algorithm>
 #include <cmath>

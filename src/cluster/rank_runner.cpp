@@ -1,4 +1,4 @@
-#include "experiment/rank_runner.hpp"
+#include "cluster/rank_runner.hpp"
 
 #include <algorithm>
 #include <chrono>

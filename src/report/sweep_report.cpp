@@ -1,5 +1,5 @@
 // design.csv, runs.csv, points.csv, effects.csv (Morris) and claims.csv of a sweep.
-#include "experiment/sweep_report.hpp"
+#include "report/sweep_report.hpp"
 
 #include <algorithm>
 #include <map>

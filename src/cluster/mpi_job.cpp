@@ -34,8 +34,8 @@
 
 #include <fmt/format.h>
 
-#include "experiment/mpi_plugin_abi.hpp"
-#include "experiment/rank_link.hpp"
+#include "cluster/mpi_plugin_abi.hpp"
+#include "cluster/rank_link.hpp"
 #include "stigmergy/error.hpp"
 
 namespace stigmergy {
