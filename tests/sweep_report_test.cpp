@@ -1,6 +1,6 @@
 // A grid's main effects (main_effects.csv) and the interaction of the two factors ranked first
 // (interaction.csv), on synthetic runs whose restricted means are worked by hand.
-#include "experiment/sweep_report.hpp"
+#include "report/sweep_report.hpp"
 
 #include <string>
 #include <vector>
