@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "experiment/sweep_plan.hpp"
-#include "experiment/sweep_report.hpp"
+#include "report/sweep_report.hpp"
 
 namespace stigmergy {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/rank_link.hpp"
+#include "cluster/rank_link.hpp"
 #include "experiment/sweep_runner.hpp"
 
 namespace stigmergy {
