@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/reproduce_report.hpp"
+#include "report/reproduce_report.hpp"
 #include "experiment/sweep_plan.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"

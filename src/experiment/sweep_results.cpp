@@ -12,9 +12,10 @@ namespace stigmergy {
 bool is_result_file(const std::string& name) {
   // sweep_results, sweep_figures, the reproduce report and figures, report.html, and run --out's files.
   static const std::regex kResult(
-      R"((design|runs|points|effects|response|claims|claims_map|curves|summary|comparisons|sample_runs|minutes|)"
-      R"(pucks|robots|trajectory|puck_events)\.csv|(summary|run)\.json|claims\.md|report\.html|\.journal\.jsonl|)"
-      R"((response-.+|morris|claims-map|curves|clusters|largest)\.(png|svg|gp|pdf)|snapshot-\d+\.(png|svg|pdf))");
+      R"((design|runs|points|effects|response|claims|claims_map|main_effects|interaction|curves|summary|comparisons|)"
+      R"(sample_runs|minutes|pucks|robots|trajectory|puck_events)\.csv|(summary|run)\.json|claims\.md|report\.html|)"
+      R"(\.journal\.jsonl|(response-.+|interaction|morris|claims-map|curves|clusters|largest)\.(png|svg|gp|pdf)|)"
+      R"(snapshot-\d+\.(png|svg|pdf))");
   return std::regex_match(name, kResult);
 }
 
