@@ -24,7 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CliTest;
+using testing::lines_of;
 using testing::read_file;
+using testing::tree;
 using testing::run_cli;
 using testing::write_file;
 
@@ -723,23 +725,6 @@ std::string substitute(std::string s, const std::map<std::string, std::string>& 
   return s;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-// Every file and directory under `root` with its bytes ("<dir>" for a directory), but the CLI's captures.
-std::map<std::string, std::string> tree(const fs::path& root) {
-  std::map<std::string, std::string> out;
-  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
-    const std::string name = fs::relative(e.path(), root).string();
-    if (name == "cli.stdout" || name == "cli.stderr") continue;
-    out[name] = e.is_directory() ? std::string("<dir>") : read_file(e.path());
-  }
-  return out;
-}
 
 std::string paper_fingerprint() {
   ReproduceOptions o;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ void write_file(const std::filesystem::path& path, const std::string& content);
 
 // The lines of a file (its '\n's).
 int count_lines(const std::filesystem::path& path);
+
+// The lines of a text, without their '\n's.
+std::vector<std::string> lines_of(const std::string& text);
+
+// Every file and directory under `root` with its bytes ("<dir>" for a directory), but the CLI's captures
+// (cli.stdout, cli.stderr): to check that a command wrote nothing.
+std::map<std::string, std::string> tree(const std::filesystem::path& root);
 
 // Starts the binary with `args`, stdout and stderr to files; returns its pid (for tests that signal it).
 int spawn(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err);

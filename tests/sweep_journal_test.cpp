@@ -26,6 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CliResult;
+using testing::lines_of;
 using testing::read_file;
 using testing::write_file;
 
@@ -33,13 +34,6 @@ using testing::write_file;
 constexpr const char* kExperiment =
     "name = \"j\"\nreplicates = 2\nmax_minutes = 2\nseed = 4\n"
     "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"random\"]\n";
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 std::string joined(const std::vector<std::string>& lines) {
   std::string out;
@@ -61,8 +55,8 @@ TEST(JournalChecksum, IsFnv1a64OfTheObjectWithoutIt) {
   EXPECT_EQ(checked_object(checksummed_line(R"({"a":[1,2]})"), why), std::optional<std::string>(R"({"a":[1,2]})"));
   EXPECT_EQ(checked_object(checksummed_line("{}"), why), std::optional<std::string>("{}"));
   for (const std::string& bad : {std::string(R"({"a":1})"), std::string(R"({"a":1,"check":"0123"})"),
-                                std::string(R"({"check":"0123456789abcdef","a":1})"), std::string(""),
-                                std::string("\"}"), std::string(R"(x"check":"0123456789abcdef"})")})
+                                 std::string(R"({"check":"0123456789abcdef","a":1})"), std::string(""),
+                                 std::string("\"}"), std::string(R"(x"check":"0123456789abcdef"})")})
     EXPECT_FALSE(checked_object(bad, why)) << bad;
   // One byte changed anywhere in the content is found.
   const std::string line = checksummed_line(R"({"pickups":5,"drops":4})");
@@ -144,9 +138,11 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
   };
   const std::uint64_t seed = plan_.seeds[0][0];
   const std::vector<Tamper> tampers{
-      {"point beyond the design", false, [](nlohmann::ordered_json& j) { j["point"] = 2; }, "the design has points 0 to 1"},
+      {"point beyond the design", false, [](nlohmann::ordered_json& j) { j["point"] = 2; },
+       "the design has points 0 to 1"},
       {"negative point", false, [](nlohmann::ordered_json& j) { j["point"] = -1; }, "the design has points 0 to 1"},
-      {"replicate beyond the design", false, [](nlohmann::ordered_json& j) { j["replicate"] = 2; }, "the design has replicates 0 to 1"},
+      {"replicate beyond the design", false, [](nlohmann::ordered_json& j) { j["replicate"] = 2; },
+       "the design has replicates 0 to 1"},
       {"another seed", false, [&](nlohmann::ordered_json& j) { j["seed"] = seed + 1; },
        fmt::format("seed {}, where the plan has {}", seed + 1, seed)},
       // The issue's case: null to 5 past the cap.
@@ -154,9 +150,11 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
        "minutes_to_single_cluster = 5: outside [0, 2] (the cap)"},
       {"negative minutes", false, [](nlohmann::ordered_json& j) { j["minutes_to_single_cluster"] = -1; },
        "minutes_to_single_cluster = -1: outside [0, 2] (the cap)"},
-      {"minutes the records do not end at", false, [](nlohmann::ordered_json& j) { j["minutes_to_single_cluster"] = 2; },
+      {"minutes the records do not end at", false,
+       [](nlohmann::ordered_json& j) { j["minutes_to_single_cluster"] = 2; },
        "minutes_to_single_cluster = 2, but the records end at minute 2 with 35 clusters"},
-      {"a finished run made censored", true, [](nlohmann::ordered_json& j) { j["minutes_to_single_cluster"] = nullptr; },
+      {"a finished run made censored", true,
+       [](nlohmann::ordered_json& j) { j["minutes_to_single_cluster"] = nullptr; },
        "minutes_to_single_cluster = null (censored at the cap of 2), but the records end at minute 2 with 1 cluster"},
       {"a censored run that stopped early", false,
        [](nlohmann::ordered_json& j) {
@@ -178,7 +176,8 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
          j["largest"][1] = 49;
        },
        "one cluster of every puck at minute 1, but the run went on to minute 2"},
-      {"no cluster", false, [](nlohmann::ordered_json& j) { j["clusters"][1] = 0; }, "clusters = 0 at minute 1: outside [1, 49] (the pucks)"},
+      {"no cluster", false, [](nlohmann::ordered_json& j) { j["clusters"][1] = 0; },
+       "clusters = 0 at minute 1: outside [1, 49] (the pucks)"},
       {"more clusters than pucks", false, [](nlohmann::ordered_json& j) { j["clusters"][0] = 50; },
        "clusters = 50 at minute 0: outside [1, 49] (the pucks)"},
       {"a largest cluster beyond the pucks", false, [](nlohmann::ordered_json& j) { j["largest"][2] = 50; },
@@ -197,12 +196,16 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
          j["drops"] = -1;
        },
        "pickups = -1: negative"},
-      {"negative wall contacts", false, [](nlohmann::ordered_json& j) { j["wall_contacts"] = -1; }, "wall_contacts = -1: negative"},
-      {"negative robot contacts", false, [](nlohmann::ordered_json& j) { j["robot_contacts"] = -1; }, "robot_contacts = -1: negative"},
+      {"negative wall contacts", false, [](nlohmann::ordered_json& j) { j["wall_contacts"] = -1; },
+       "wall_contacts = -1: negative"},
+      {"negative robot contacts", false, [](nlohmann::ordered_json& j) { j["robot_contacts"] = -1; },
+       "robot_contacts = -1: negative"},
       {"steps the minutes do not make", false, [](nlohmann::ordered_json& j) { j["steps"] = 12001; },
        "steps = 12001: 2 minutes recorded make 12000"},
-      {"a negative wall time", false, [](nlohmann::ordered_json& j) { j["wall_s"] = -1.0; }, "wall_s = -1, cpu_s = 0.25: not times"},
-      {"a negative CPU time", false, [](nlohmann::ordered_json& j) { j["cpu_s"] = -1.0; }, "wall_s = 0.25, cpu_s = -1: not times"},
+      {"a negative wall time", false, [](nlohmann::ordered_json& j) { j["wall_s"] = -1.0; },
+       "wall_s = -1, cpu_s = 0.25: not times"},
+      {"a negative CPU time", false, [](nlohmann::ordered_json& j) { j["cpu_s"] = -1.0; },
+       "wall_s = 0.25, cpu_s = -1: not times"},
   };
   for (const Tamper& t : tampers) {
     const SweepRun r = run(0, 0, t.finished);
@@ -220,8 +223,9 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
 TEST_F(JournalChecks, ARunOfAnotherShardIsRefused) {
   // Sweep order is replicate-major: run (1, 0) is run 1, shard 2/2's.
   const std::string text = journal({line(run(0, 0)), line(run(1, 0))}, Shard{1, 2});
-  EXPECT_EQ(refusal(text, Shard{1, 2}), "j/.journal.jsonl: line 3 is not a run of this sweep (point 1, replicate 0: not a "
-                                        "run of shard 1/2); delete the file or run without --resume");
+  EXPECT_EQ(refusal(text, Shard{1, 2}),
+            "j/.journal.jsonl: line 3 is not a run of this sweep (point 1, replicate 0: not a "
+            "run of shard 1/2); delete the file or run without --resume");
   EXPECT_EQ(refusal(journal({line(run(1, 0))}, Shard{2, 2}), Shard{2, 2}), "");
 }
 
@@ -229,16 +233,19 @@ TEST_F(JournalChecks, AConflictingDuplicateIsRefused) {
   SweepRun other = run(0, 0);
   other.counters.pickups += 1;
   other.counters.drops += 1;
-  EXPECT_EQ(refusal(journal({line(run(0, 0)), line(run(1, 0)), line(other)})),
-            "j/.journal.jsonl: line 4 is not a run of this sweep (point 0, replicate 0: journalled on line 2 with other "
-            "results); delete the file or run without --resume");
+  EXPECT_EQ(
+      refusal(journal({line(run(0, 0)), line(run(1, 0)), line(other)})),
+      "j/.journal.jsonl: line 4 is not a run of this sweep (point 0, replicate 0: journalled on line 2 with other "
+      "results); delete the file or run without --resume");
 }
 
 TEST_F(JournalChecks, ALineChangedWhileItsChecksumStaysOldIsRefused) {
   const std::string good = line(run(1, 0));
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {"\"pickups\":12", "\"pickups\":6"}, {"\"minutes_to_single_cluster\":null", "\"minutes_to_single_cluster\":1"},
-           {"\"point\":1", "\"point\":0"}, {"[49,40,35]", "[49,40,36]"}}) {
+           {"\"pickups\":12", "\"pickups\":6"},
+           {"\"minutes_to_single_cluster\":null", "\"minutes_to_single_cluster\":1"},
+           {"\"point\":1", "\"point\":0"},
+           {"[49,40,35]", "[49,40,36]"}}) {
     std::string changed = good;
     ASSERT_NE(changed.find(from), std::string::npos) << from;
     changed.replace(changed.find(from), from.size(), to);
@@ -287,16 +294,6 @@ class JournalCli : public testing::CliTest {
     return cli(args);
   }
   std::string journal_path(const std::string& out) const { return dir(out) + "/.journal.jsonl"; }
-  // Every file under the scratch directory but the CLI's captures, with its bytes.
-  std::map<std::string, std::string> tree() const {
-    std::map<std::string, std::string> out;
-    for (const fs::directory_entry& e : fs::recursive_directory_iterator(scratch_)) {
-      const std::string name = fs::relative(e.path(), scratch_).string();
-      if (name == "cli.stdout" || name == "cli.stderr") continue;
-      out[name] = e.is_directory() ? std::string("<dir>") : read_file(e.path());
-    }
-    return out;
-  }
   // Line `n` (from 1) of a journal with `edit` applied and its checksum made anew.
   static std::string forge(const std::string& text, int n, const std::function<void(nlohmann::ordered_json&)>& edit) {
     std::vector<std::string> lines = lines_of(text);
@@ -317,11 +314,11 @@ class JournalCli : public testing::CliTest {
   }
   // `args` refused with exit 2 and exactly `line` on stderr, every file left as it was.
   void expect_refused(const std::function<CliResult()>& command, const std::string& line, const std::string& what) {
-    const std::map<std::string, std::string> before = tree();
+    const std::map<std::string, std::string> before = testing::tree(scratch_);
     const CliResult r = command();
     EXPECT_EQ(r.status, 2) << what << ": " << r.err;
     EXPECT_EQ(r.err, "stigmergy: error: " + line + "\n") << what;
-    EXPECT_EQ(tree(), before) << what << ": a refused command changed the files";
+    EXPECT_EQ(testing::tree(scratch_), before) << what << ": a refused command changed the files";
   }
   fs::path file_;
 };
@@ -337,10 +334,12 @@ TEST_F(JournalCli, ResumeRefusesATamperedJournalOfAFinishedSweep) {
   const std::string pickups = nlohmann::json::parse(*[&] {
                                 std::string why;
                                 return checked_object(lines[2], why);
-                              }())["pickups"].dump();
+                              }())["pickups"]
+                                  .dump();
 
   // The issue's case: pick-ups changed by hand, the checksum left as it was.
-  write_file(path, change(journal, 3, "\"pickups\":" + pickups, "\"pickups\":" + std::to_string(std::stoi(pickups) + 1)));
+  write_file(path,
+             change(journal, 3, "\"pickups\":" + pickups, "\"pickups\":" + std::to_string(std::stoi(pickups) + 1)));
   const CliResult stale = resume();
   EXPECT_EQ(stale.status, 2) << stale.err;
   EXPECT_NE(stale.err.find(path + ": line 3 is damaged: its checksum"), std::string::npos) << stale.err;
@@ -348,8 +347,9 @@ TEST_F(JournalCli, ResumeRefusesATamperedJournalOfAFinishedSweep) {
   // The issue's other case, checksum made anew: a censored run given a time past the 2-minute cap.
   write_file(path, forge(journal, 4, [](nlohmann::ordered_json& j) { j["minutes_to_single_cluster"] = 5; }));
   expect_refused(resume,
-                 path + ": line 4 is not a run of this sweep (point 0, replicate 1: minutes_to_single_cluster = 5: "
-                        "outside [0, 2] (the cap)); delete the file or run without --resume",
+                 path +
+                     ": line 4 is not a run of this sweep (point 0, replicate 1: minutes_to_single_cluster = 5: "
+                     "outside [0, 2] (the cap)); delete the file or run without --resume",
                  "minutes past the cap");
   // A conflicting duplicate: the same run again with other pick-ups (and drops, so that it stays plausible).
   std::string duplicate = forge(journal, 2, [](nlohmann::ordered_json& j) {
@@ -358,8 +358,9 @@ TEST_F(JournalCli, ResumeRefusesATamperedJournalOfAFinishedSweep) {
   });
   write_file(path, journal + lines_of(duplicate)[1] + "\n");
   expect_refused(resume,
-                 path + ": line 6 is not a run of this sweep (point 0, replicate 0: journalled on line 2 with other "
-                        "results); delete the file or run without --resume",
+                 path +
+                     ": line 6 is not a run of this sweep (point 0, replicate 0: journalled on line 2 with other "
+                     "results); delete the file or run without --resume",
                  "conflicting duplicate");
   // The journal as it was: resumed, nothing to compute, the same files.
   write_file(path, journal);
@@ -378,8 +379,9 @@ TEST_F(JournalCli, ResumeRefusesATamperedJournalOfAnInterruptedSweep) {
   auto resume = [&] { return sweep("res", {"--resume"}); };
   write_file(path, forge(interrupted, 2, [](nlohmann::ordered_json& j) { j["clusters"][0] = 0; }));
   expect_refused(resume,
-                 path + ": line 2 is not a run of this sweep (point 0, replicate 0: clusters = 0 at minute 0: outside "
-                        "[1, 49] (the pucks)); delete the file or run without --resume",
+                 path +
+                     ": line 2 is not a run of this sweep (point 0, replicate 0: clusters = 0 at minute 0: outside "
+                     "[1, 49] (the pucks)); delete the file or run without --resume",
                  "no cluster");
   write_file(path, forge(interrupted, 3, [](nlohmann::ordered_json& j) { j["seed"] = 1; }));
   const CliResult seed = resume();
@@ -405,7 +407,8 @@ TEST_F(JournalCli, ResumeRefusesATamperedJournalOfAnInterruptedSweep) {
 TEST_F(JournalCli, MergeRefusesATamperedShard) {
   for (const char* k : {"1/2", "2/2"}) {
     const std::string name = std::string("s") + k[0];
-    ASSERT_EQ(cli({"sweep", file_.string(), "--shard", k, "--out", dir(name), "--no-figures", "--jobs", "1"}).status, 0);
+    ASSERT_EQ(cli({"sweep", file_.string(), "--shard", k, "--out", dir(name), "--no-figures", "--jobs", "1"}).status,
+              0);
   }
   const std::string s2 = journal_path("s2");
   const std::string shard2 = read_file(s2);
@@ -426,7 +429,9 @@ TEST_F(JournalCli, MergeRefusesATamperedShard) {
                  s2 + ": line 2 is not a run of this sweep (point 0, replicate 0: not a run of shard 2/2); run that "
                       "shard again into an empty directory",
                  "merge, a run moved to another point");
-  write_file(s2, shard2 + lines_of(forge(shard2, 2, [](nlohmann::ordered_json& j) { j["robot_contacts"] = j["robot_contacts"].get<int>() + 1; }))[1] + "\n");
+  const std::string contacts =
+      forge(shard2, 2, [](nlohmann::ordered_json& j) { j["robot_contacts"] = j["robot_contacts"].get<int>() + 1; });
+  write_file(s2, shard2 + lines_of(contacts)[1] + "\n");
   expect_refused(merge,
                  s2 + ": line 4 is not a run of this sweep (point 1, replicate 0: journalled on line 2 with other "
                       "results); run that shard again into an empty directory",
@@ -440,13 +445,15 @@ TEST_F(JournalCli, MergeRefusesATamperedShard) {
 TEST_F(JournalCli, MergeAfterTheExperimentFileChangedSaysSoAndBlamesNoShard) {
   for (const char* k : {"1/2", "2/2"}) {
     const std::string name = std::string("s") + k[0];
-    ASSERT_EQ(cli({"sweep", file_.string(), "--shard", k, "--out", dir(name), "--no-figures", "--jobs", "1"}).status, 0);
+    ASSERT_EQ(cli({"sweep", file_.string(), "--shard", k, "--out", dir(name), "--no-figures", "--jobs", "1"}).status,
+              0);
   }
   write_file(file_, std::string(kExperiment) + "\n[[factor]]\nkey = \"robots.speed_mps\"\nvalues = [0.05, 0.06]\n");
   const CliResult m = cli({"merge", dir("s1"), dir("s2"), "--out", dir("merged"), "--no-figures"});
   EXPECT_EQ(m.status, 2) << m.err;
   EXPECT_EQ(m.err.rfind("stigmergy: error: merge: the experiment made again from the shards' recipe (the experiment "
-                        "file " + file_.string() + " in ",
+                        "file " +
+                            file_.string() + " in ",
                         0),
             0u)
       << m.err;
