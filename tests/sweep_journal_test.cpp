@@ -518,6 +518,23 @@ TEST_F(JournalCli, ResultsWithoutAJournalAreNotWrittenOver) {
   for (const char* gone : {"minutes.csv", "pucks.csv", "run.json", "robots.csv", "trajectory.csv", "puck_events.csv"})
     EXPECT_FALSE(fs::exists(dir("out") + "/" + gone)) << gone;
   EXPECT_TRUE(fs::exists(dir("out") + "/points.csv"));
+  // Results beside a journal whose header does not check (an older stigmergy's, version 1): not this
+  // experiment's as far as anyone can tell; under --resume the journal's own message.
+  fs::create_directories(dir("old"));
+  write_file(dir("old") + "/runs.csv", "an older sweep's runs\n");
+  write_file(journal_path("old"),
+             "{\"stigmergy_sweep_journal\":1,\"experiment\":\"j\",\"fingerprint\":\"0123456789abcdef\",\"points\":2,"
+             "\"replicates\":2,\"seed\":4,\"max_minutes\":2}\n");
+  expect_refused([&] { return sweep("old"); },
+                 "--out = " + dir("old") +
+                     ": holds results that are not this experiment's (runs.csv, and a journal whose header cannot be "
+                     "read: damaged, or of an older stigmergy): give another --out, or --force to replace them",
+                 "results beside an older journal");
+  expect_refused([&] { return sweep("old", {"--resume"}); },
+                 journal_path("old") +
+                     ": line 1 is not a journal line (a journal of an older stigmergy (version 1), whose lines carry "
+                     "no checksum; finish it with the stigmergy that began it); delete the file or run without --resume",
+                 "resuming an older journal");
 }
 
 }  // namespace

@@ -193,13 +193,19 @@ SweepOutcome sweep(const SweepOptions& o) {
     }
     note(fmt::format("--force: removed {} files of another experiment from {}", present.size(), o.out_dir));
   } else if (theirs && (!resume || !std::filesystem::exists(journal_path))) {
+    std::vector<std::string> shown;  // the first four result files, the journal apart
+    std::size_t others = 0;
+    for (const std::string& f : present)
+      if (f != kSweepJournal && ++others <= 4) shown.push_back(f);
     const std::string whose =
         there ? fmt::format("another experiment's results (\"{}\", fingerprint {}, {} points x {} replicates{})",
                             there->experiment, there->fingerprint, there->points, there->replicates,
                             there->shards > 0 ? fmt::format(", shard {}/{}", there->shard, there->shards) : "")
-              : fmt::format("results that are not this experiment's ({}{}, and no journal of it)",
-                            fmt::join(present.begin(), present.begin() + std::min<std::size_t>(present.size(), 4), ", "),
-                            present.size() > 4 ? ", ..." : "");
+              : fmt::format("results that are not this experiment's ({}{}, and {})",
+                            fmt::join(shown, ", "), others > shown.size() ? ", ..." : "",
+                            std::filesystem::exists(journal_path)
+                                ? "a journal whose header cannot be read: damaged, or of an older stigmergy"
+                                : "no journal of it");
     throw InputError(Problem{"--out", "", o.out_dir,
                              fmt::format("holds {}: give another --out, or --force to replace them", whose)});
   }
