@@ -200,6 +200,17 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
        "wall_contacts = -1: negative"},
       {"negative robot contacts", false, [](nlohmann::ordered_json& j) { j["robot_contacts"] = -1; },
        "robot_contacts = -1: negative"},
+      // One a step for each robot (or pair): 12,000 steps of 2 robots.
+      {"more pick-ups than steps", false,
+       [](nlohmann::ordered_json& j) {
+         j["pickups"] = 24001;
+         j["drops"] = 24000;
+       },
+       "pickups = 24001: past one a step for each robot (12000 steps x 2 robots)"},
+      {"more wall contacts than steps", false, [](nlohmann::ordered_json& j) { j["wall_contacts"] = 24001; },
+       "wall_contacts = 24001: past one a step for each robot (12000 steps x 2 robots)"},
+      {"more robot contacts than steps", false, [](nlohmann::ordered_json& j) { j["robot_contacts"] = 12001; },
+       "robot_contacts = 12001: past one a step for each pair of robots (12000 steps x 1 pair)"},
       {"steps the minutes do not make", false, [](nlohmann::ordered_json& j) { j["steps"] = 12001; },
        "steps = 12001: 2 minutes recorded make 12000"},
       {"a negative wall time", false, [](nlohmann::ordered_json& j) { j["wall_s"] = -1.0; },

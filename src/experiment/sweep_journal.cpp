@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -244,6 +245,17 @@ std::string implausible_run(const SweepRun& r, const RunLimits& l) {
   if (r.steps != (records - 1) * l.steps_per_minute)
     return fmt::format("steps = {}: {} recorded make {}", r.steps, plural(records - 1, "minute", "minutes"),
                        (records - 1) * l.steps_per_minute);
+  // Each step a robot picks up or drops at most one puck and meets a wall at most once, a pair of robots
+  // touches at most once (operate_grippers, the contacts stage).
+  const std::int64_t robots = l.robots, pairs = robots * (robots - 1) / 2;
+  for (const auto& [name, value, per_step, each, them] :
+       {std::tuple<const char*, std::int64_t, std::int64_t, const char*, std::string>{
+            "pickups", n.pickups, robots, "robot", plural(robots, "robot", "robots")},
+        {"wall_contacts", n.wall_contacts, robots, "robot", plural(robots, "robot", "robots")},
+        {"robot_contacts", n.robot_contacts, pairs, "pair of robots", plural(pairs, "pair", "pairs")}})
+    if (value > r.steps * per_step)
+      return fmt::format("{} = {}: past one a step for each {} ({} x {})", name, value, each,
+                         plural(r.steps, "step", "steps"), them);
   if (!std::isfinite(r.wall_s) || r.wall_s < 0 || !std::isfinite(r.cpu_s) || r.cpu_s < 0)
     return fmt::format("wall_s = {}, cpu_s = {}: not times", r.wall_s, r.cpu_s);
   return "";

@@ -74,7 +74,8 @@ SweepRun parse_journal_run_line(const std::string& line);
 struct RunLimits {
   int max_minutes = 0;               // the cap: a censored run recorded minutes 0 to the cap
   int pucks = 0;                     // clusters and the largest cluster lie within 1 and this
-  int robots = 0;                    // a robot holds at most one puck: pick-ups - drops lie within 0 and this
+  int robots = 0;                    // a robot holds at most one puck (pick-ups - drops lie within 0 and this),
+                                     // and picks up, meets a wall or meets another at most once a step
   std::int64_t steps_per_minute = 0;  // steps = (records - 1) x this
 };
 RunLimits run_limits(const Scenario& s);
