@@ -231,6 +231,37 @@ TEST_F(JournalChecks, EachImplausibleFieldIsRefusedNamingItsLine) {
   }
 }
 
+// A whole number that is a float, or past its type, is refused before any check (fuzz_journal found a seed of
+// 5.3e19 converted to an integer, undefined behaviour; a point of 2^32 would have been point 0).
+TEST_F(JournalChecks, NumbersOutsideTheirTypeAreRefused) {
+  const std::string seed = std::to_string(plan_.seeds[0][0]);
+  struct Case {
+    std::string from, to, expected;
+  };
+  const std::vector<Case> cases{
+      {"\"seed\":" + seed, "\"seed\":53018512293447960705",
+       "seed = 5.301851229344796e+19: not a whole number in [0, 18446744073709551615]"},
+      {"\"point\":0", "\"point\":4294967296", "point = 4294967296: not a whole number in [-2147483648, 2147483647]"},
+      {"\"replicate\":0", "\"replicate\":0.0", "replicate = 0.0: not a whole number in [-2147483648, 2147483647]"},
+      {"\"pickups\":12", "\"pickups\":1e300", "pickups = 1e+300: not a whole number in [-9223372036854775808, "
+                                                "9223372036854775807]"},
+      {"\"clusters\":[49,40,35]", "\"clusters\":[49,40.5,35]",
+       "clusters[1] = 40.5: not a whole number in [-2147483648, 2147483647]"},
+      {"\"clusters\":[49,40,35]", "\"clusters\":7", "clusters is not an array"},
+  };
+  for (const Case& c : cases) {
+    std::string why;
+    std::string object = *checked_object(line(run(0, 0)), why);
+    const std::size_t at = object.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    object.replace(at, c.from.size(), c.to);
+    EXPECT_EQ(refusal(journal({checksummed_line(object)})),
+              "j/.journal.jsonl: line 2 is not a journal line (" + c.expected +
+                  "); delete the file or run without --resume")
+        << c.to;
+  }
+}
+
 TEST_F(JournalChecks, ARunOfAnotherShardIsRefused) {
   // Sweep order is replicate-major: run (1, 0) is run 1, shard 2/2's.
   const std::string text = journal({line(run(0, 0)), line(run(1, 0))}, Shard{1, 2});

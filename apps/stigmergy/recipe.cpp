@@ -82,6 +82,11 @@ Experiment experiment_from_recipe(const std::string& text, const std::string& wh
     j = nlohmann::json::parse(text);
     command = j.at("command").get<std::string>();
     if (command != "sweep" && command != "reproduce") throw std::runtime_error("command " + command);
+    // Its numbers whole (get<int> of a float past int is undefined behaviour); one past its type wraps, and
+    // the experiment made from it is then not the journal's (its fingerprint or a check says so).
+    for (const char* key : {"replicates", "max_minutes", "runs", "seed"})
+      if (j.contains(key) && !j.at(key).is_number_integer())
+        throw std::runtime_error(fmt::format("{} = {}: not a whole number", key, j.at(key).dump()));
   } catch (const std::exception& e) {
     throw InputError(Problem{where, "recipe", "", fmt::format("cannot be read ({})", e.what())});
   }

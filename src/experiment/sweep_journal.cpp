@@ -12,12 +12,15 @@
 #include <fstream>
 #include <sstream>
 #include <tuple>
+#include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "report/reproduce_report.hpp"
 #include "experiment/sweep_plan.hpp"
+#include "io/json_whole.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 
@@ -36,7 +39,18 @@ std::string checksum_of(std::string_view object) { return fmt::format("{:016x}",
 // A member as the journal's writer wrote it: present and of its type (nlohmann's own message otherwise).
 template <typename T>
 T field(const nlohmann::json& j, const char* key) {
-  return j.at(key).get<T>();
+  const nlohmann::json& v = j.at(key);
+  if constexpr (std::is_integral_v<T>) {
+    return json_whole<T>(v, key);
+  } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+    if (!v.is_array()) throw std::runtime_error(fmt::format("{} is not an array", key));
+    std::vector<int> out;
+    out.reserve(v.size());
+    for (std::size_t k = 0; k < v.size(); ++k) out.push_back(json_whole<int>(v[k], fmt::format("{}[{}]", key, k)));
+    return out;
+  } else {
+    return v.get<T>();
+  }
 }
 
 SweepRun parse_run(const nlohmann::json& j) {

@@ -327,7 +327,7 @@ std::string run_report(const fs::path& dir) {
   const std::string title = fmt::format("stigmergy run: {}, {} robot{}, seed {}", controller_display_name(s.controller),
                                         s.robots.count, s.robots.count == 1 ? "" : "s", s.seed);
   std::string outcome;
-  if (run.contains("minutes_to_single_cluster") && run["minutes_to_single_cluster"].is_number())
+  if (run.contains("minutes_to_single_cluster") && run["minutes_to_single_cluster"].is_number_integer())
     outcome = fmt::format("one cluster of all {} pucks at minute {}", s.pucks.count,
                           run["minutes_to_single_cluster"].get<int>());
   else
