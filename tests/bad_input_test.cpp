@@ -96,6 +96,10 @@ struct Generated {
     return out;
   }();
   std::string stacked_poses = "[robots]\ncount = 2000\n" + repeated("[[robots.pose]]\nx_m = 0.5\ny_m = 0.5\n", 2000, "");
+  // A key and a value of 100,000 bytes were echoed whole; each is cut short (a value of two-byte characters
+  // at a character: 1 quote and 79 of them, byte 160 being the second byte of one).
+  std::string long_key = std::string(100000, 'k') + " = 1\n";
+  std::string long_value = "x = \"" + repeated("\u00e9", 50000, "") + "\"\n";
   // Five factors of 10,000 levels: 10^20 points, once reported as "1 x 10000001 design points".
   std::string huge_grid = [] {
     std::string out = "replicates = 1\n";
@@ -153,6 +157,10 @@ const std::vector<BadInput>& cases() {
        {"{file}: factor[1].values = 10001 values: at most 10000 (line 3)"}, Setup::kExperiment},
       {"ManyProblemsListTwentyThenTheirCount", g.unknown_keys.c_str(), {"run"}, unknown_key_lines()},
       {"StackedPosesOneLineEachAndCapped", g.stacked_poses.c_str(), {"run"}, stacked_pose_lines()},
+      {"LongKeyCutShort", g.long_key.c_str(), {"run"},
+       {"{file}: " + std::string(160, 'k') + "... (100000 bytes) = 1: unknown key (line 1)"}},
+      {"LongValueCutShortAtACharacter", g.long_value.c_str(), {"run"},
+       {"{file}: x = \"" + repeated("\u00e9", 79, "") + "... (100002 bytes): unknown key (line 1)"}},
       {"ExperimentGridOfTenToTheTwentyPoints", g.huge_grid.c_str(), {SWEEP},
        {"{file}: replicates = 1 x 100000000000000000000 design points: at most 10000000 runs in one experiment"},
        Setup::kExperiment},

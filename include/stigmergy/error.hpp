@@ -17,8 +17,13 @@ struct Problem {
   std::string allowed;
   // Not a problem but the line that ends a long list (more_problems): this many more were found, not listed.
   std::size_t more = 0;
-  std::string line() const;  // "where: key = value: allowed"
+  std::string line() const;  // "where: key = value: allowed", a key or value past kMaxShownBytes cut short
 };
+
+// The longest key or value (in bytes) a problem's line shows whole; a longer one shows its first kShownBytes,
+// cut at a UTF-8 character, and its length ("xxxx... (100000 bytes)"), so that no line floods the terminal.
+inline constexpr std::size_t kMaxShownBytes = 200;
+inline constexpr std::size_t kShownBytes = 160;
 
 // The line "where: ... and N more problems".
 Problem more_problems(std::string where, std::size_t count);

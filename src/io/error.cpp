@@ -1,13 +1,28 @@
 #include "stigmergy/error.hpp"
 
+#include <string_view>
+
 #include <fmt/format.h>
 
 namespace stigmergy {
 
+namespace {
+
+// A key or value from the input as the line shows it: past kMaxShownBytes, its first kShownBytes (cut at a
+// character, not inside one) and how long it is, so that a key of 100,000 characters is not echoed whole.
+std::string shown(const std::string& text) {
+  if (text.size() <= kMaxShownBytes) return text;
+  std::size_t cut = kShownBytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // a UTF-8 continuation byte
+  return fmt::format("{}... ({} bytes)", std::string_view(text).substr(0, cut), text.size());
+}
+
+}  // namespace
+
 std::string Problem::line() const {
   std::string out = where;
-  if (!key.empty()) out += fmt::format(": {}", key);
-  if (!value.empty()) out += fmt::format(" = {}", value);
+  if (!key.empty()) out += fmt::format(": {}", shown(key));
+  if (!value.empty()) out += fmt::format(" = {}", shown(value));
   if (!allowed.empty()) out += fmt::format(": {}", allowed);
   return out;
 }
