@@ -320,13 +320,19 @@ void puck_at_gripper(const Scenario& s, const World& w, const Robot& r, double& 
 // parallel stage found: they ask again when their turn comes.
 void recheck_near(World& w, double x, double y) {
   const Derived& d = w.derived;
-  const double reach = std::max(d.scoop_tolerance_m, d.microswitch_reach_m) + kContactRounding_m;
+  const double reach = std::max(d.capture_reach_m, d.microswitch_reach_m) + kContactRounding_m;
   w.robot_grid.for_each_near(x, y, reach + d.scoop_reach_m, [&](int j) {
     double gx = 0.0, gy = 0.0;
     gripper_point(d, w.robots[j], gx, gy);
     if ((gx - x) * (gx - x) + (gy - y) * (gy - y) <= reach * reach) w.scratch.recheck_step[j] = w.step;
     return true;
   });
+}
+
+// Capture::kMouth: the next step's pucks' paths start from the poses the gripper stage saw.
+void note_scoop_frames(World& w) {
+  if (!w.derived.mouth_capture) return;
+  for (Robot& r : w.robots) r.scoop_frame = scoop_frame_of(r);
 }
 
 // Rule 1 (take a puck that fits the gripper) and Rule 2 (the microswitch: drop and back up one second),
@@ -348,6 +354,8 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
       if (r.backup_steps_left > 0) continue;
       if (r.held_puck < 0) {
         t.scoop[i] = scoop_through_clearance(s, w, i);
+        // A mouth that swept farther than recheck_near looks (a hand-made pose) asks again in its turn.
+        if (w.derived.mouth_capture && mouth_capture_reach(w, r) > w.derived.capture_reach_m) t.recheck_step[i] = w.step;
       } else {
         if (r.command.drop_allowed) t.closes[i] = microswitch_through_clearance(s, w, i);
         puck_at_gripper(s, w, r, w.puck_x[r.held_puck], w.puck_y[r.held_puck]);
@@ -377,6 +385,7 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
       r.command.motion = Motion::kReverse;
     }
   }
+  note_scoop_frames(w);
 }
 
 // The stages of move, contacts and grippers when one chunk holds every robot (one thread, or fewer robots
@@ -497,6 +506,7 @@ void operate_grippers(const Scenario& s, World& w, StepThreads& threads) {
     }
     puck_at_gripper(s, w, r, w.puck_x[r.held_puck], w.puck_y[r.held_puck]);
   }
+  note_scoop_frames(w);
 }
 
 }  // namespace

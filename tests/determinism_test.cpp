@@ -22,13 +22,36 @@ namespace {
 //   cat /tmp/pin7/minutes.csv /tmp/pin7/pucks.csv | python3 -c "import sys, functools as f; print(hex(
 //     f.reduce(lambda h, b: ((h ^ b) * 0x100000001b3) % 2**64, sys.stdin.buffer.read(), 0xcbf29ce484222325)))"
 //   build/stigmergy run --controller random --seed 1 --max-minutes 15 --out /tmp/pin1 && cat /tmp/pin1/minutes.csv
-// and paste the hash into kPinnedHash and the curve into kGoldenMinutes.
+// and paste the hash into kPinnedHash and the curve into kGoldenMinutes. The same with
+// `--scenario data/scenarios/paper-v1.toml` gives the paper-v1 pins, which never change: that file keeps the
+// model of issues 1-21 bit for bit (docs/model.md, "The capture model").
 
 // FNV-1a 64 of minutes.csv followed by pucks.csv of `run --controller random --seed 7 --max-minutes 20`.
-constexpr std::uint64_t kPinnedHash = 0x6ad4e4a8c812b925ULL;
+constexpr std::uint64_t kPinnedHash = 0xef635708654d7df6ULL;
+// The same run under data/scenarios/paper-v1.toml (the pin of issues 1-21).
+constexpr std::uint64_t kPinnedHashV1 = 0x6ad4e4a8c812b925ULL;
 
 // minutes.csv of `run --controller random --seed 1 --max-minutes 15`.
 constexpr const char* kGoldenMinutes =
+    "minute,clusters,largest_cluster\n"
+    "0,49,1\n"
+    "1,39,3\n"
+    "2,30,4\n"
+    "3,29,4\n"
+    "4,22,4\n"
+    "5,23,4\n"
+    "6,21,5\n"
+    "7,21,4\n"
+    "8,18,5\n"
+    "9,17,8\n"
+    "10,17,6\n"
+    "11,14,7\n"
+    "12,14,7\n"
+    "13,13,7\n"
+    "14,14,7\n"
+    "15,10,7\n";
+// The same run under data/scenarios/paper-v1.toml.
+constexpr const char* kGoldenMinutesV1 =
     "minute,clusters,largest_cluster\n"
     "0,49,1\n"
     "1,41,2\n"
@@ -46,6 +69,8 @@ constexpr const char* kGoldenMinutes =
     "13,14,10\n"
     "14,16,10\n"
     "15,15,9\n";
+
+const std::string kPaperV1 = std::string(STIGMERGY_DATA_DIR) + "/scenarios/paper-v1.toml";
 // --------------------------------------------------------------------------------------------------------
 
 // FNV-1a, 64 bits (Fowler, Noll, Vo): tiny, byte-order free and easy to recompute anywhere.
@@ -114,10 +139,22 @@ TEST_F(Determinism, SeededRunMatchesThePinnedHash) {
   EXPECT_EQ(h, kPinnedHash) << fmt::format("new hash: 0x{:016x} (re-pin only if the change is meant)", h);
 }
 
+TEST_F(Determinism, PaperV1KeepsItsPinnedHash) {
+  const auto dir = run_into("pin7v1", {"--scenario", kPaperV1, "--controller", "random", "--seed", "7", "--max-minutes", "20"});
+  const std::uint64_t h = fnv1a64(read_file(dir / "pucks.csv"), fnv1a64(read_file(dir / "minutes.csv")));
+  EXPECT_EQ(h, kPinnedHashV1) << fmt::format("paper-v1 must never change; new hash: 0x{:016x}", h);
+}
+
 TEST_F(Determinism, GoldenPerMinuteCurve) {
   const auto dir = run_into("pin1", {"--controller", "random", "--seed", "1", "--max-minutes", "15"});
   const std::string minutes = read_file(dir / "minutes.csv");
   EXPECT_EQ(minutes, kGoldenMinutes) << "new curve (re-pin only if the change is meant):\n" << minutes;
+}
+
+TEST_F(Determinism, PaperV1KeepsItsGoldenPerMinuteCurve) {
+  const auto dir = run_into("pin1v1", {"--scenario", kPaperV1, "--controller", "random", "--seed", "1", "--max-minutes", "15"});
+  const std::string minutes = read_file(dir / "minutes.csv");
+  EXPECT_EQ(minutes, kGoldenMinutesV1) << "paper-v1 must never change; new curve:\n" << minutes;
 }
 
 TEST_F(Determinism, AnotherSeedGivesAnotherRun) {

@@ -75,15 +75,16 @@ void put_at(World& w, int i, const Robot& pose) {
 // clearance before the drop: the drop looks for the clearances it breaks near the robots' present
 // positions, and would not have found this one.
 void expect_a_strayed_clearance_forgotten(const Scenario& s, World& w, StepThreads& threads, int i, int j) {
-  const double rp = s.pucks.radius_m;
   Robot& a = w.robots[i];
   Robot& b = w.robots[j];
   const Robot before = a;
   double gx = 0.0, gy = 0.0;
   gripper_point(w.derived, a, gx, gy);
-  // Puck 1 ahead of the scoop, where it will touch the puck that j carries there; puck 0 to j.
-  move_floor_puck(w, 1, gx + (2.0 * rp + 0.5 * s.gripper.microswitch_tolerance_m) * a.cos_theta,
-                  gy + (2.0 * rp + 0.5 * s.gripper.microswitch_tolerance_m) * a.sin_theta);
+  // Puck 1 ahead of the scoop, beyond what the scoop's clearance keeps clear but where it will touch the puck
+  // that j carries there; puck 0 to j.
+  ASSERT_LT(w.derived.capture_reach_m, w.derived.microswitch_reach_m);
+  const double ahead = 0.5 * (w.derived.capture_reach_m + w.derived.microswitch_reach_m);
+  move_floor_puck(w, 1, gx + ahead * a.cos_theta, gy + ahead * a.sin_theta);
   ASSERT_EQ(scoop_through_clearance(s, w, i), -1);
   ASSERT_GT(a.gripper_clearance.scoop_slack2, 0.0) << "the test needs a clearance in use";
   a.x_m += a.x_m > 0.5 * s.arena.width_m ? -0.3 : 0.3;

@@ -1,7 +1,9 @@
 // The immune network's math (paper eqs. 2-4) against hand counts, and SPEC 4's calibration criteria.
 #include "control/immune_network.hpp"
 
+#include <bit>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 
 #include <gtest/gtest.h>
@@ -204,6 +206,56 @@ TEST(ImmuneNetwork, CalibrationCriteriaOfSpec4) {
   EXPECT_LE(s3_front, 96);
   EXPECT_GE(into_blocked, static_cast<int>(0.14 * all_cases));
   EXPECT_LE(into_blocked, static_cast<int>(0.20 * all_cases));
+}
+
+// SPEC 4's criterion (a), the network's own promise (paper section 3: "only one of all antibodies wins", the
+// one whose paratope the antigen matches): in free space the goal code's antibody wins the second decision,
+// from each of the 48 priors and for each of the 6 goal codes. The share of the 288 cases where it does, for
+// the network with beta and every natural death k_i scaled (docs/model.md, "The immune network's band").
+double own_antibody_share(double beta, double death_scale) {
+  Network def = default_network();
+  def.beta = beta;
+  for (Antibody& a : def.antibodies) a.natural_death *= death_scale;
+  const ImmuneNetwork net(def);
+  int cases = 0, own = 0;
+  for (unsigned prior_goal : kGoalCodes)
+    for (const char* prior_obstacle : kPriorObstacles) {
+      Decider prior{net, net.rest()};
+      for (int k = 0; k < 10; ++k) prior.decide(bits(prior_obstacle), prior_goal);
+      for (unsigned g : kGoalCodes) {
+        Decider d = prior;
+        d.decide(0, g);
+        const int w = d.decide(0, g);
+        ++cases;
+        own += w == kGoalS1 + (g == 0 ? 5 : 4 - std::countr_zero(g));
+      }
+    }
+  return static_cast<double>(own) / cases;
+}
+
+// The selection holds in a band of k / beta only: where no antibody's stimulation outgrows its natural death
+// (beta small, k large) the goal's antibody never clears the threshold, and where several do (beta large, k
+// small) their levels reach the clip level_max = 1.5 together and the tie goes to the lowest index. The map
+// is printed for docs/model.md; the band's edges are pinned.
+TEST(ImmuneNetwork, SelectionHoldsOnlyInABandOfBetaAndNaturalDeath) {
+  const double betas[] = {0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.5, 2.0};
+  const double scales[] = {0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2};
+  std::cout << "criterion (a), % of 288 cases; rows: natural death scale, columns: beta\n      ";
+  for (double b : betas) std::cout << std::setw(5) << b;
+  std::cout << "\n";
+  for (double k : scales) {
+    std::cout << std::setw(6) << k;
+    for (double b : betas) std::cout << std::setw(5) << std::lround(100 * own_antibody_share(b, k));
+    std::cout << "\n";
+  }
+  EXPECT_EQ(own_antibody_share(1.0, 1.0), 1.0);   // SPEC 4's constants
+  EXPECT_EQ(own_antibody_share(1.15, 1.0), 1.0);  // the band reaches 15% up in beta
+  EXPECT_LT(own_antibody_share(1.25, 1.0), 0.5);  // but not 25%
+  EXPECT_EQ(own_antibody_share(1.2, 1.2), 1.0);   // along its diagonal: k / beta is what counts
+  EXPECT_EQ(own_antibody_share(1.0, 0.9), 1.0);   // and 10% down in k
+  EXPECT_EQ(own_antibody_share(0.8, 1.0), 0.0);   // below it the goal's antibody never wins
+  EXPECT_LT(own_antibody_share(2.0, 1.0), 0.5);   // far above it, the ties at the clip decide
+  EXPECT_LT(own_antibody_share(1.0, 1.2), 0.5);
 }
 
 // Winners of the first decisions from rest with the goal ahead (SPEC 4).

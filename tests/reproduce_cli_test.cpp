@@ -54,13 +54,30 @@ TEST_F(ReproduceCli, FilesAreByteIdenticalForOneAndTwoWorkers) {
 // again in the Debug build with sanitizers, so both must give these bits (-ffp-contract=off, docs/model.md).
 // It changes whenever the physics, a sensor, a controller or the statistics change on purpose; a failing test
 // prints the new value.
-constexpr std::uint64_t kPinnedReproduceHash = 0x1bd5112d6b3e998eULL;
+constexpr std::uint64_t kPinnedReproduceHash = 0x144d04ddacf25266ULL;
+// The pin of issues 1-21, 0x1bd5112d6b3e998e, is kept by data/scenarios/paper-v1.toml: the same command with
+// `--scenario` that file gives those bytes but for the scenario's description of itself in summary.json and
+// claims.md (its name and file, its network's file, and the two gripper keys that came with issue 22), which
+// the test puts back as the built-in scenario wrote them before hashing.
+constexpr std::uint64_t kPinnedReproduceHashV1 = 0x1bd5112d6b3e998eULL;
+
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return h;
+}
 
 std::uint64_t fnv1a_files(const fs::path& dir) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const std::string& name : kResultFiles)
-    for (const char c : read_text(dir / name)) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  for (const std::string& name : kResultFiles) h = fnv1a(read_text(dir / name), h);
   return h;
+}
+
+// `text` with its first `from` replaced by `to`; fails the test if there is none.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "missing: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
 }
 
 TEST_F(ReproduceCli, PinnedHashIsTheSameForOneTwoAndEightWorkers) {
@@ -73,6 +90,30 @@ TEST_F(ReproduceCli, PinnedHashIsTheSameForOneTwoAndEightWorkers) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(fnv1a_files(scratch_ / out), kPinnedReproduceHash)
         << "--jobs " << jobs << ": 0x" << std::hex << fnv1a_files(scratch_ / out);
+  }
+}
+
+TEST_F(ReproduceCli, PaperV1KeepsThePinnedHashOfIssues1To21) {
+  const std::string v1 = std::string(STIGMERGY_DATA_DIR) + "/scenarios/paper-v1.toml";
+  for (const char* jobs : {"1", "2"}) {
+    const fs::path out = scratch_ / (std::string("v1-jobs") + jobs);
+    const Result r = stigmergy::testing::run_cli({"reproduce", "--scenario", v1, "--runs", "2", "--max-minutes", "30",
+                                                  "--seed", "11", "--no-figures", "--check-invariants", "--jobs", jobs,
+                                                  "--out", out.string()},
+                                                 scratch_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::string summary = read_text(out / "summary.json");
+    summary = replaced(summary, "\"name\": \"paper-v1\",", "\"name\": \"paper\",");
+    summary = replaced(summary, "\"source\": \"" + v1 + "\",", "\"source\": \"<defaults>\",");
+    summary = replaced(summary, "      \"capture\": \"window\",\n", "");
+    summary = replaced(summary, "      \"mouth_half_width_m\": 0.03,\n", "");
+    summary = replaced(summary, "\"source\": \"" + std::string(STIGMERGY_DATA_DIR) + "/scenarios/../networks/tsankova-topalov-1999.toml\"",
+                       "\"source\": \"<built-in>\"");
+    const std::string claims = replaced(read_text(out / "claims.md"), "scenario \"paper-v1\"", "scenario \"paper\"");
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const std::string& name : kResultFiles)
+      h = fnv1a(name == "summary.json" ? summary : name == "claims.md" ? claims : read_text(out / name), h);
+    EXPECT_EQ(h, kPinnedReproduceHashV1) << "--jobs " << jobs << ": 0x" << std::hex << h;
   }
 }
 

@@ -31,8 +31,8 @@ class SwarmCli : public testing::CliTest {
                const std::vector<std::string>& extra) {
     const fs::path out = scratch_ / (controller + "-" + std::to_string(threads));
     std::vector<std::string> args = {"run",     "--scenario",   kScenarios + scenario, "--controller", controller,
-                                     "--seed",  "3",            "--threads",           std::to_string(threads),
-                                     "--out",   out.string(),   "--no-figures"};
+                                     "--threads", std::to_string(threads), "--out", out.string(), "--no-figures"};
+    if (std::find(extra.begin(), extra.end(), "--seed") == extra.end()) args.insert(args.end(), {"--seed", "3"});
     if (std::find(extra.begin(), extra.end(), "--max-minutes") == extra.end())
       args.insert(args.end(), {"--max-minutes", "1"});
     args.insert(args.end(), extra.begin(), extra.end());
@@ -68,7 +68,9 @@ TEST_F(SwarmCli, RunOf2000RobotsWritesTheSameFilesOnOneTwoFourAndEightThreads) {
   // and drops), about 7 s a run there instead of 86. (Without a trajectory there are no puck events either:
   // run.json's counters stand for them.)
   const std::string controller = "random";
-  const std::vector<std::string> short_run = {"--trajectory-period", "0", "--set", "measure.record_period_s=20"};
+  // Seed 2: robot-robot contacts are rare in 20 s (seed 3 has none in the first 40 s of the mouth model).
+  const std::vector<std::string> short_run = {"--trajectory-period", "0", "--set", "measure.record_period_s=20",
+                                              "--seed", "2"};
   const fs::path one = run("swarm-2000.toml", controller, 1, short_run);
   for (int threads : {2, 4, 8}) {
     const fs::path many = run("swarm-2000.toml", controller, threads, short_run);

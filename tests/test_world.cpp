@@ -42,6 +42,7 @@ Robot robot_at(double x_m, double y_m, double theta_rad) {
   r.theta_rad = theta_rad;
   r.cos_theta = std::cos(theta_rad);
   r.sin_theta = std::sin(theta_rad);
+  r.scoop_frame = scoop_frame_of(r);
   return r;
 }
 

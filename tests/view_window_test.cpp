@@ -301,7 +301,10 @@ TEST_F(ViewWindow, AReplayShowsTheRecordedPosesAtAChosenTime) {
                                "--out", dir.string()},
                               scratch_);
   ASSERT_EQ(a.status, 0) << a.err;
-  const CliResult r = view({"--replay", dir.string()}, "seek 73.5\nselect 0\nscreenshot r\nminute 1\nscreenshot s\n");
+  // The pucks' colours are read from a screenshot without the selected robot's sectors, which tint what they
+  // cover.
+  const CliResult r =
+      view({"--replay", dir.string()}, "seek 73.5\nselect 0\nscreenshot r\nselect none\nscreenshot p\nminute 1\nscreenshot s\n");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(state("r")["mode"], "replay");
   EXPECT_DOUBLE_EQ(state("r")["time_s"].get<double>(), 73.0);
@@ -326,7 +329,7 @@ TEST_F(ViewWindow, AReplayShowsTheRecordedPosesAtAChosenTime) {
   const view::Recording rec(dir.string());
   World w;
   rec.world_at(rec.frame_at(73.0), w);
-  EXPECT_GE(expect_world_pixels(png, state("r"), rec.scenario(), w), 25);
+  EXPECT_GE(expect_world_pixels(Png(shot("p")), state("p"), rec.scenario(), w), 25);
 }
 
 TEST_F(ViewWindow, AWindowNeedsADisplay) {

@@ -51,11 +51,21 @@ struct SensorParams {
   double ir_range_m = 0.072;  // beyond the rim: one robot diameter (paper section 2)
 };
 
+// How a floor puck comes into the U-shaped gripper (paper section 2; docs/model.md, "The capture model").
+//   kMouth:  as a U driven forward takes a puck: the puck's centre passes through the U's mouth (the segment
+//            of half-width mouth_half_width_m through the scoop centre g, across the heading) on its way in,
+//            and the arms guide it into the semicircle; or it already fits neatly (|p - g| <= the tolerance).
+//   kWindow: the point window of paper-v1 (issues 1-21): |p - g| <= the tolerance at the end of a step.
+enum class Capture { kMouth, kWindow };
+
 struct GripperParams {
-  // A puck "fits neatly": |p - g| <= this. SPEC 2 had 0.5 r_puck = 7.5 mm; calibrated once, openly, to one
-  // puck radius (SPEC 7 allows it; docs/model.md has the evidence): at 7.5 mm neither Rules 1-5 nor the
-  // immune navigator ever finishes.
+  Capture capture = Capture::kMouth;
+  // A puck "fits neatly": |p - g| <= this. SPEC 2 had 0.5 r_puck = 7.5 mm; one puck radius in paper-v1 and
+  // since (docs/model.md): the semicircle's inner radius less the puck's.
   double scoop_tolerance_m = 0.015;
+  // The U's inner half-width: its semicircle's inner radius, two puck radii (60 mm wide, inside the 72 mm
+  // robot). kMouth only.
+  double mouth_half_width_m = 0.03;
   double microswitch_tolerance_m = 0.0075;  // touching the held puck: |p - g| <= 2 r + this
 };
 
@@ -149,5 +159,8 @@ std::string to_string(const KeyValue& value);
 int steps_in(double interval_s, double dt_s);
 
 const char* to_string(PuckLayout layout);
+const char* to_string(Capture capture);
+// "mouth" or "window"; false, and `capture` unchanged, for anything else.
+bool parse_capture(const std::string& text, Capture& capture);
 
 }  // namespace stigmergy

@@ -131,6 +131,15 @@ struct Derived {
   double microswitch_reach2 = 0.0;             // squared (2 r + tolerance)^2
   double cluster_distance2 = 0.0;              // squared
   double scoop_tolerance_m = 0.0075;
+  bool mouth_capture = true;                   // Capture::kMouth (else the point window)
+  double mouth_half_width_m = 0.03;
+  double mouth_corner_m = 0.0591;              // |(R + r, w)|: a mouth's end from the robot's centre
+  // The farthest from the scoop centre a puck can be taken in a step whose motion is within the bound the
+  // gripper clearance assumes (the tolerance alone for the window): what the clearance keeps clear.
+  double capture_reach_m = 0.0075;
+  double max_reach_m = 1.3;                    // the arena's diagonal and a scoop reach: every floor puck
+  double step_travel_m = 0.0026;               // that bound: how far the centre moves in a step
+  double step_turn_chord = 0.049;              // and |(cos, sin) now - (cos, sin) then| of the heading
   double microswitch_reach_m = 0.0375;         // 2 r + tolerance
   double puck_cell_m = 0.06;                   // the widest puck query: cluster distance, microswitch, scoop
 };
@@ -155,6 +164,14 @@ struct ContactClearance {
   double slack_m = -1.0;
 };
 
+// The robot's pose at the end of the last gripper stage (Capture::kMouth): a floor puck's path in the robot's
+// frame runs from where this frame saw it to where the pose now sees it, and crossing the U's mouth on that
+// path takes it in (sense/gripper.cpp). Pucks on the floor do not move, so the path is the robot's motion.
+struct ScoopFrame {
+  double x_m = 0.0, y_m = 0.0;
+  double cos_theta = 1.0, sin_theta = 0.0;
+};
+
 // One robot's physical state, read and written at every physics step. Kept compact (about 200 bytes) and
 // apart from the controller and its generator (RobotControl, 2.6 KB, touched only at decisions), so that the
 // stages that run every step sweep a dense array: at 10,000 robots it is 2 MB instead of 28 (issue 11).
@@ -168,6 +185,7 @@ struct Robot {
   bool backup_ended = false;
   GripperClearance gripper_clearance;
   ContactClearance contact_clearance;
+  ScoopFrame scoop_frame;
   Command command;
 };
 
@@ -244,6 +262,19 @@ void file_floor_pucks(const Scenario& s, World& w);
 inline void gripper_point(const Derived& d, const Robot& r, double& gx, double& gy) {
   gx = r.x_m + d.scoop_reach_m * r.cos_theta;
   gy = r.y_m + d.scoop_reach_m * r.sin_theta;
+}
+
+// The robot's pose as a scoop frame (make_world, the gripper stage, and edits by hand).
+inline ScoopFrame scoop_frame_of(const Robot& r) { return {r.x_m, r.y_m, r.cos_theta, r.sin_theta}; }
+
+// Capture::kMouth: the farthest from the scoop centre a floor puck can lie after a step that moved the robot's
+// centre by `travel_m` and turned its heading by a chord `turn_chord` (< 1), when its path in the robot's frame
+// crossed the mouth: it crossed within mouth_corner_m of the centre, and a point at distance rho moves in the
+// robot's frame by at most travel + chord * rho in a step.
+// Margin on a mouth's reach for rounding: the distances carry errors near 1e-16 m.
+inline constexpr double kMouthRounding_m = 1e-9;
+inline double mouth_reach(const Derived& d, double travel_m, double turn_chord) {
+  return d.mouth_half_width_m + (travel_m + turn_chord * d.mouth_corner_m) / (1.0 - turn_chord);
 }
 
 }  // namespace stigmergy

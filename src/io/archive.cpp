@@ -15,20 +15,20 @@ namespace {
 
 constexpr std::uint32_t kScenarioMagic = 0x53544753;  // "STGS"
 constexpr std::uint32_t kWorldMagic = 0x53544757;     // "STGW"
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;  // 2: the capture model (issue 22)
 
 // Tripwires: the lists below name every field of these types. A new field changes the size; add it to the
 // list, then update the size here (x86-64, libstdc++).
-static_assert(sizeof(void*) != 8 || sizeof(Scenario) == 560, "Scenario changed: update its list in archive.cpp");
+static_assert(sizeof(void*) != 8 || sizeof(Scenario) == 576, "Scenario changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Network) == 152, "Network changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Antibody) == 88, "Antibody changed: update its list in archive.cpp");
-static_assert(sizeof(void*) != 8 || sizeof(Robot) == 216, "Robot changed: update its list in archive.cpp");
+static_assert(sizeof(void*) != 8 || sizeof(Robot) == 248, "Robot changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(RobotControl) == 2600, "RobotControl changed: update archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Command) == 80, "Command changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(Readings) == 88, "Readings changed: update its list in archive.cpp");
 static_assert(sizeof(void*) != 8 || sizeof(CellGrid) == 104, "CellGrid changed: update its list in archive.cpp");
 // World: puck_rows (an index of the floor pucks) and scratch are rebuilt on restore, not saved.
-static_assert(sizeof(void*) != 8 || sizeof(World) == 1288, "World changed: update its list in archive.cpp");
+static_assert(sizeof(void*) != 8 || sizeof(World) == 1344, "World changed: update its list in archive.cpp");
 
 // The two directions behind one interface: `io(x)` writes x, or reads into it.
 struct Saver {
@@ -95,7 +95,9 @@ void scenario_fields(Io& a, Scenario& s) {
   for (double& d : s.sensors.sector_centres_deg) a.io(d);
   a.io(s.sensors.sector_width_deg);
   a.io(s.sensors.ir_range_m);
+  a.io_enum(s.gripper.capture, 2, "gripper.capture");
   a.io(s.gripper.scoop_tolerance_m);
+  a.io(s.gripper.mouth_half_width_m);
   a.io(s.gripper.microswitch_tolerance_m);
   a.io(s.motion.dt_s);
   a.io(s.motion.decision_period_s);
@@ -172,6 +174,10 @@ void robot_fields(Io& a, Robot& r, Readings& in) {
   a.io(r.contact_clearance.x_m);
   a.io(r.contact_clearance.y_m);
   a.io(r.contact_clearance.slack_m);
+  a.io(r.scoop_frame.x_m);
+  a.io(r.scoop_frame.y_m);
+  a.io(r.scoop_frame.cos_theta);
+  a.io(r.scoop_frame.sin_theta);
   Command& c = r.command;
   a.io_enum(c.motion, 4, "command.motion");
   a.io(c.x0_m);
@@ -201,7 +207,8 @@ constexpr std::int64_t kCountLimit = std::int64_t{1} << 62;
 bool robot_plausible(const Robot& r, const Readings& in, const Derived& d) {
   const double finite[] = {r.x_m, r.y_m, r.theta_rad, r.cos_theta, r.sin_theta, r.v_mps, r.omega_radps,
                            r.gripper_clearance.x_m, r.gripper_clearance.y_m, r.contact_clearance.x_m,
-                           r.contact_clearance.y_m, r.command.x0_m, r.command.y0_m, r.command.t0_s,
+                           r.contact_clearance.y_m, r.scoop_frame.x_m, r.scoop_frame.y_m, r.scoop_frame.cos_theta,
+                           r.scoop_frame.sin_theta, r.command.x0_m, r.command.y0_m, r.command.t0_s,
                            r.command.heading_rad, r.command.cos_heading, r.command.sin_heading,
                            r.command.turn_rate_radps, in.time_s, in.pose.x_m, in.pose.y_m, in.pose.theta_rad};
   for (double v : finite)

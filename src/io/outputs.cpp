@@ -63,7 +63,9 @@ nlohmann::ordered_json to_json(const Scenario& s) {
   j["sensors"] = {{"sector_centres_deg", s.sensors.sector_centres_deg},
                   {"sector_width_deg", s.sensors.sector_width_deg},
                   {"ir_range_m", s.sensors.ir_range_m}};
-  j["gripper"] = {{"scoop_tolerance_m", s.gripper.scoop_tolerance_m},
+  j["gripper"] = {{"capture", to_string(s.gripper.capture)},
+                  {"scoop_tolerance_m", s.gripper.scoop_tolerance_m},
+                  {"mouth_half_width_m", s.gripper.mouth_half_width_m},
                   {"microswitch_tolerance_m", s.gripper.microswitch_tolerance_m}};
   j["motion"] = {{"dt_s", s.motion.dt_s},
                  {"decision_period_s", s.motion.decision_period_s},

@@ -15,6 +15,15 @@ Scenario paper_scenario() { return Scenario{}; }
 
 const char* to_string(PuckLayout layout) { return layout == PuckLayout::kGrid ? "grid" : "random"; }
 
+const char* to_string(Capture capture) { return capture == Capture::kMouth ? "mouth" : "window"; }
+
+bool parse_capture(const std::string& text, Capture& capture) {
+  if (text == "mouth") capture = Capture::kMouth;
+  else if (text == "window") capture = Capture::kWindow;
+  else return false;
+  return true;
+}
+
 int steps_in(double interval_s, double dt_s) { return static_cast<int>(std::llround(interval_s / dt_s)); }
 
 namespace {
@@ -138,6 +147,7 @@ void validate(const Scenario& s) {
   c.number("sensors.ir_range_m", s.sensors.ir_range_m, 0, kBig);
 
   c.number("gripper.scoop_tolerance_m", s.gripper.scoop_tolerance_m, 0, 1);
+  c.number("gripper.mouth_half_width_m", s.gripper.mouth_half_width_m, 0, 1);
   c.number("gripper.microswitch_tolerance_m", s.gripper.microswitch_tolerance_m, 0, 1);
 
   const double dt = s.motion.dt_s;

@@ -104,7 +104,12 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
   }
   if (const toml::table* t = top.table("gripper")) {
     TomlReader r(*t, "gripper", problems);
+    std::string capture = to_string(s.gripper.capture);
+    r.read("capture", capture);
+    if (!parse_capture(capture, s.gripper.capture))
+      problems.add("gripper.capture", fmt::format("\"{}\"", capture), "one of mouth, window");
     r.read("scoop_tolerance_m", s.gripper.scoop_tolerance_m);
+    r.read("mouth_half_width_m", s.gripper.mouth_half_width_m);
     r.read("microswitch_tolerance_m", s.gripper.microswitch_tolerance_m);
     r.reject_unknown();
   }

@@ -67,7 +67,13 @@ Scenario recorded_scenario(const std::string& dir) {
       take(sc["sensors"], "ir_range_m", s.sensors.ir_range_m);
     }
     if (sc.contains("gripper")) {
+      // A run.json without the key was written before the capture model had a choice: the point window.
+      std::string capture = "window";
+      take(sc["gripper"], "capture", capture);
+      if (!parse_capture(capture, s.gripper.capture))
+        throw InputError(Problem{path, "scenario.gripper.capture", capture, "one of mouth, window"});
       take(sc["gripper"], "scoop_tolerance_m", s.gripper.scoop_tolerance_m);
+      take(sc["gripper"], "mouth_half_width_m", s.gripper.mouth_half_width_m);
       take(sc["gripper"], "microswitch_tolerance_m", s.gripper.microswitch_tolerance_m);
     }
     if (sc.contains("motion")) take(sc["motion"], "dt_s", s.motion.dt_s);

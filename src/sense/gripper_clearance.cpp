@@ -18,7 +18,7 @@ NearestPuck measure(World& w, Robot& r, double gx, double gy) {
   const Derived& d = w.derived;
   const NearestPuck n = nearest_floor_puck(w, gx, gy, d.puck_cell_m);
   const double clearance = std::sqrt(n.d2) - kRounding_m;
-  const double scoop = clearance - d.scoop_tolerance_m, touch = clearance - d.microswitch_reach_m;
+  const double scoop = clearance - d.capture_reach_m, touch = clearance - d.microswitch_reach_m;
   GripperClearance& c = r.gripper_clearance;
   c.x_m = gx;
   c.y_m = gy;
@@ -48,6 +48,20 @@ int scoop_through_clearance(const Scenario&, World& w, int robot) {
   Robot& r = w.robots[robot];
   double gx = 0.0, gy = 0.0;
   gripper_point(w.derived, r, gx, gy);
+  if (w.derived.mouth_capture) {
+    // The clearance keeps capture_reach_m clear, which covers every step the wheels can make; a step that
+    // moved farther (a hand-made pose) asks the floor directly.
+    GripperClearance& c = r.gripper_clearance;
+    const double reach = mouth_capture_reach(w, r);
+    const bool covered = reach <= w.derived.capture_reach_m;
+    if (covered && still_clear(w, c, c.scoop_slack2, gx, gy)) return -1;
+    if (reach > w.derived.puck_cell_m) {
+      c.scoop_slack2 = c.microswitch_slack2 = -1.0;
+      return puck_through_mouth(w, r, gx, gy, reach);
+    }
+    const NearestPuck n = measure(w, r, gx, gy);
+    return n.d2 <= reach * reach ? puck_through_mouth(w, r, gx, gy, reach) : -1;
+  }
   if (still_clear(w, r.gripper_clearance, r.gripper_clearance.scoop_slack2, gx, gy)) return -1;
   // The nearest puck within a cell is also the nearest within the tolerance, if it lies that near.
   const NearestPuck n = measure(w, r, gx, gy);

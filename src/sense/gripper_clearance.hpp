@@ -17,6 +17,14 @@ struct NearestPuck {
 // The floor puck nearest to (x, y) within reach_m of it; equal distances go to the lowest index.
 NearestPuck nearest_floor_puck(const World& w, double x_m, double y_m, double reach_m);
 
+// Capture::kMouth (docs/model.md, "The capture model"). The farthest from the scoop centre a floor puck taken
+// in this step can lie, from the robot's motion since its scoop frame (mouth_reach, with a rounding margin).
+double mouth_capture_reach(const World& w, const Robot& r);
+// The floor puck the robot takes in this step: one whose path in the robot's frame crossed the mouth from
+// ahead, or that fits neatly; the nearest to g of them (a stack: the lowest index), or -1. Looks no farther
+// than reach_m from g.
+int puck_through_mouth(const World& w, const Robot& r, double gx, double gy, double reach_m);
+
 // Forgets the robot's clearance if its scoop centre now lies a puck cell or more from where it was measured
 // (no slack reaches that far, so no query is lost). Called for every robot in each gripper stage before its
 // first drop (the robots do not move within the stage): every clearance in use then has its centre within a

@@ -56,8 +56,23 @@ Derived derive(const Scenario& s) {
   d.microswitch_reach2 = touch * touch;
   d.microswitch_reach_m = touch;
   d.scoop_tolerance_m = s.gripper.scoop_tolerance_m;
+  d.mouth_capture = s.gripper.capture == Capture::kMouth;
+  d.mouth_half_width_m = s.gripper.mouth_half_width_m;
+  d.mouth_corner_m = std::hypot(d.scoop_reach_m, d.mouth_half_width_m);
+  d.capture_reach_m = d.scoop_tolerance_m;
+  d.max_reach_m = std::hypot(s.arena.width_m, s.arena.height_m) + d.scoop_reach_m;
+  if (d.mouth_capture) {
+    // The motion the gripper clearance allows a step (sense/gripper.cpp, mouth_reach): the centre twice as
+    // far as the fastest wheel goes (pushes by other robots included, with room to spare), the heading as far
+    // as the wheels can turn it.
+    const double v_dt = s.robots.max_wheel_speed_mps * s.motion.dt_s;
+    d.step_travel_m = 2.0 * v_dt;
+    d.step_turn_chord = std::min(0.5, 2.0 * v_dt / s.robots.wheel_base_m);
+    d.capture_reach_m =
+        std::max(d.scoop_tolerance_m, mouth_reach(d, d.step_travel_m, d.step_turn_chord)) + kMouthRounding_m;
+  }
   d.cluster_distance2 = s.measure.cluster_distance_m * s.measure.cluster_distance_m;
-  d.puck_cell_m = std::max({s.measure.cluster_distance_m, touch, s.gripper.scoop_tolerance_m});
+  d.puck_cell_m = std::max({s.measure.cluster_distance_m, touch, d.capture_reach_m});
   return d;
 }
 
@@ -158,6 +173,7 @@ World make_world(const Scenario& s, std::uint64_t run) {
     r.theta_rad = std::remainder(poses[i].theta_rad, 2.0 * std::numbers::pi);
     r.cos_theta = std::cos(r.theta_rad);
     r.sin_theta = std::sin(r.theta_rad);
+    r.scoop_frame = scoop_frame_of(r);
     w.controls[i].rng = Rng(mix_seed(s.seed, run, kRobotStreamBase + static_cast<std::uint64_t>(i)));
     w.controls[i].controller = make_controller(s);
   }

@@ -173,6 +173,8 @@ void LiveRun::move_robot(int robot, double x_m, double y_m) {
     r.command.y0_m = y_m;
     r.command.t0_s = w_.time_s;
   }
+  // A robot set down by hand did not drive there: no puck's path runs through its mouth (Capture::kMouth).
+  r.scoop_frame = scoop_frame_of(r);
   trails_.restart(robot, x_m, y_m);
   after_edit(true, robot, x_m, y_m);
 }
