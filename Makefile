@@ -27,9 +27,10 @@ test: build
 run: app
 	./$(BUILD_DIR)/stigmergy reproduce --scenario data/scenarios/paper.toml --jobs $(JOBS) --out results
 
-# The three studies of docs/sensitivity.md: swarm size, a Morris screening of the reconstruction and its
-# one-at-a-time follow-up, and the paper's claims across the most influential unknowns (results/study-*).
-STUDIES := robots sensitivity sensitivity-oat claims
+# The studies of docs/sensitivity.md: swarm size, a Morris screening of the reconstruction and its
+# one-at-a-time follow-up, the paper's claims across the most influential unknowns, and the default model's
+# robustness to each unknown and to the discretisation (results/study-*).
+STUDIES := robots sensitivity sensitivity-oat claims robustness
 study: app
 	@for s in $(STUDIES); do \
 	  ./$(BUILD_DIR)/stigmergy sweep data/experiments/$$s.toml --jobs $(JOBS) --out results/study-$$s --resume || exit $$?; \
