@@ -38,15 +38,22 @@ double mouth_capture_reach(const World& w, const Robot& r) {
 }
 
 int puck_through_mouth(const World& w, const Robot& r, double gx, double gy, double reach_m) {
+  return scan_mouth(w, r, gx, gy, reach_m, 0.0).puck;
+}
+
+MouthScan scan_mouth(const World& w, const Robot& r, double gx, double gy, double reach_m, double measure_m) {
   const Derived& d = w.derived;
   const ScoopFrame& f = r.scoop_frame;
   const double a = d.scoop_reach_m;  // the mouth lies across the heading through g, a ahead of the centre
+  const double reach2 = reach_m * reach_m;
   NearestPuck best{-1, std::numeric_limits<double>::infinity()};
-  w.puck_grid.for_each_near(gx, gy, reach_m, [&](int p) {
+  MouthScan scan{-1, measure_m * measure_m};
+  w.puck_grid.for_each_near(gx, gy, std::max(reach_m, measure_m), [&](int p) {
     const double px = w.puck_x[p], py = w.puck_y[p];
     const double d2 = (px - gx) * (px - gx) + (py - gy) * (py - gy);
+    scan.nearest2 = std::min(scan.nearest2, d2);
     // Of several pucks taken in one step, the nearest to g; equal distances (a stack) the lowest index.
-    if (d2 > best.d2 || (d2 == best.d2 && p > best.puck)) return true;
+    if (d2 > reach2 || d2 > best.d2 || (d2 == best.d2 && p > best.puck)) return true;
     bool taken = d2 <= d.scoop_tolerance2;  // it fits neatly already (a turn, a robot set down over it)
     if (!taken) {
       // Its path in the robot's frame, from the scoop frame's view (x0, y0) to the pose's (x1, y1): it is
@@ -67,7 +74,8 @@ int puck_through_mouth(const World& w, const Robot& r, double gx, double gy, dou
     if (taken) best = {p, d2};
     return true;
   });
-  return best.puck;
+  scan.puck = best.puck;
+  return scan;
 }
 
 int puck_in_scoop(const Scenario&, const World& w, int robot) {

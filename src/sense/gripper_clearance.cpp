@@ -14,10 +14,9 @@ constexpr double kRounding_m = 1e-9;
 // Measures the nearest floor puck within one puck cell of the scoop centre g, and how far g may now move
 // before a puck could fit the scoop or touch the held one (triangle inequality): none lies nearer than the
 // clearance to g, so none lies nearer than clearance - |g' - g| to a later centre g'.
-NearestPuck measure(World& w, Robot& r, double gx, double gy) {
+void record(World& w, Robot& r, double gx, double gy, double nearest2) {
   const Derived& d = w.derived;
-  const NearestPuck n = nearest_floor_puck(w, gx, gy, d.puck_cell_m);
-  const double clearance = std::sqrt(n.d2) - kRounding_m;
+  const double clearance = std::sqrt(nearest2) - kRounding_m;
   const double scoop = clearance - d.capture_reach_m, touch = clearance - d.microswitch_reach_m;
   GripperClearance& c = r.gripper_clearance;
   c.x_m = gx;
@@ -25,6 +24,11 @@ NearestPuck measure(World& w, Robot& r, double gx, double gy) {
   c.scoop_slack2 = scoop > 0.0 ? scoop * scoop : -1.0;
   c.microswitch_slack2 = touch > 0.0 ? touch * touch : -1.0;
   c.puck_insertions = w.puck_grid.insertions;
+}
+
+NearestPuck measure(World& w, Robot& r, double gx, double gy) {
+  const NearestPuck n = nearest_floor_puck(w, gx, gy, w.derived.puck_cell_m);
+  record(w, r, gx, gy, n.d2);
   return n;
 }
 
@@ -59,8 +63,10 @@ int scoop_through_clearance(const Scenario&, World& w, int robot) {
       c.scoop_slack2 = c.microswitch_slack2 = -1.0;
       return puck_through_mouth(w, r, gx, gy, reach);
     }
-    const NearestPuck n = measure(w, r, gx, gy);
-    return n.d2 <= reach * reach ? puck_through_mouth(w, r, gx, gy, reach) : -1;
+    // The measurement and the mouth's question in one pass over the floor near g.
+    const MouthScan scan = scan_mouth(w, r, gx, gy, reach, w.derived.puck_cell_m);
+    record(w, r, gx, gy, scan.nearest2);
+    return scan.puck;
   }
   if (still_clear(w, r.gripper_clearance, r.gripper_clearance.scoop_slack2, gx, gy)) return -1;
   // The nearest puck within a cell is also the nearest within the tolerance, if it lies that near.

@@ -24,6 +24,13 @@ double mouth_capture_reach(const World& w, const Robot& r);
 // ahead, or that fits neatly; the nearest to g of them (a stack: the lowest index), or -1. Looks no farther
 // than reach_m from g.
 int puck_through_mouth(const World& w, const Robot& r, double gx, double gy, double reach_m);
+// The same, and in the same pass over the floor the squared distance from g to the nearest floor puck within
+// measure_m of it (measure_m squared if none): what the gripper clearance records.
+struct MouthScan {
+  int puck = -1;
+  double nearest2 = 0.0;
+};
+MouthScan scan_mouth(const World& w, const Robot& r, double gx, double gy, double reach_m, double measure_m);
 
 // Forgets the robot's clearance if its scoop centre now lies a puck cell or more from where it was measured
 // (no slack reaches that far, so no query is lost). Called for every robot in each gripper stage before its
