@@ -192,7 +192,7 @@ if(STIGMERGY_BUILD_TESTS)
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
   # The fuzz targets' seed corpora (data/ and fuzz/corpus/, merged from earlier fuzz runs) and every crash a fuzz run ever found, replayed as ordinary tests.
-  foreach(target scenario network experiment)
+  foreach(target scenario network experiment calibration)
     add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
     target_link_libraries(fuzz_replay_${target} PRIVATE stigmergy_core)
   endforeach()
@@ -202,6 +202,8 @@ if(STIGMERGY_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/network    ${CMAKE_SOURCE_DIR}/fuzz/regressions/network)
   add_test(NAME FuzzReplay.experiment COMMAND fuzz_replay_experiment ${CMAKE_SOURCE_DIR}/data/experiments
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/experiment ${CMAKE_SOURCE_DIR}/fuzz/regressions/experiment)
+  add_test(NAME FuzzReplay.calibration COMMAND fuzz_replay_calibration
+    ${CMAKE_SOURCE_DIR}/fuzz/corpus/calibration ${CMAKE_SOURCE_DIR}/fuzz/regressions/calibration)
   # portable_exp's table (src/control/exp_table.inc) is what its generator computes from the mathematics.
   if(DEFINED Python_EXECUTABLE)
     set(STIGMERGY_PYTHON3 ${Python_EXECUTABLE})
@@ -227,7 +229,7 @@ if(STIGMERGY_BUILD_PYTHON)
 endif()
 
 if(STIGMERGY_FUZZ)
-  foreach(target scenario network experiment)
+  foreach(target scenario network experiment calibration)
     add_executable(fuzz_${target} fuzz/${target}_fuzz.cpp)
     target_link_libraries(fuzz_${target} PRIVATE stigmergy_core)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -6,16 +6,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-60}
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "${JOBS:-2}" --target fuzz_scenario fuzz_network fuzz_experiment
+cmake --build --preset fuzz -j "${JOBS:-2}" --target fuzz_scenario fuzz_network fuzz_experiment fuzz_calibration
 mkdir -p build-fuzz/crashes
 total=0
-for target in scenario network experiment; do
+for target in scenario network experiment calibration; do
   corpus=build-fuzz/corpus-$target
   mkdir -p "$corpus"
   case $target in
     scenario) cp data/scenarios/*.toml "$corpus"/ ;;
     network) cp data/networks/*.toml "$corpus"/ ;;
     experiment) cp data/experiments/*.toml "$corpus"/ ;;
+    calibration) ;;  # fuzz/corpus/calibration/ holds the seeds
   esac
   cp fuzz/corpus/$target/* "$corpus"/
   find fuzz/regressions/$target -type f ! -name .gitkeep -exec cp {} "$corpus"/ \;
