@@ -95,6 +95,10 @@ Scenario point_scenario(const Experiment& e, const DesignPoint& point);
 // The seed of replicate `replicate` of a point whose effective scenario is `s`.
 std::uint64_t run_seed(const Experiment& e, const Scenario& s, int replicate);
 
+// Common random numbers (seed_rule = "common", and calibrate's runs): replicate i's seed from the base seed
+// alone, the same at every design point, setting and particle.
+std::uint64_t common_seed(std::uint64_t seed, int replicate);
+
 // The scenario's own value of a factor's key, as the file would write it (one-at-a-time's base point).
 KeyValue scenario_value(const Scenario& s, const std::string& key);
 

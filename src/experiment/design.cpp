@@ -165,10 +165,14 @@ Scenario point_scenario(const Experiment& e, const DesignPoint& point) {
   return overrides.empty() ? e.scenario : override_scenario(e.scenario, overrides, e.source);
 }
 
+std::uint64_t common_seed(std::uint64_t seed, int replicate) {
+  return mix_seed(seed, kCommonSeedStream, static_cast<std::uint64_t>(replicate));
+}
+
 std::uint64_t run_seed(const Experiment& e, const Scenario& s, int replicate) {
   switch (e.seed_rule) {
     case SeedRule::kCommon:
-      return mix_seed(e.scenario.seed, kCommonSeedStream, static_cast<std::uint64_t>(replicate));
+      return common_seed(e.scenario.seed, replicate);
     case SeedRule::kReproduce:
       return reproduce_seed(e.scenario.seed, s.controller, s.robots.count, replicate);
   }

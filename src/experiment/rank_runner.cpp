@@ -101,7 +101,10 @@ class RankRunner final : public SweepRunner {
         if (!t) break;
         m.running.push_back(*t);
         --m.owed;
-        send(link_, r, RankTag::kRun, fmt::format("{} {}", t->point, t->replicate));
+        // A task that carries its scenario goes with the line that remakes it there.
+        send(link_, r, RankTag::kRun,
+             t->scenario && ctx.describe ? fmt::format("{} {}\n{}", t->point, t->replicate, ctx.describe(*t))
+                                         : fmt::format("{} {}", t->point, t->replicate));
       }
     };
     auto handle = [&](RankMessage& msg) {
@@ -141,7 +144,8 @@ class RankRunner final : public SweepRunner {
           const auto it = std::find_if(m.running.begin(), m.running.end(), [&](const RunTask& t) {
             return t.point == run.point && t.replicate == run.replicate;
           });
-          if (it == m.running.end() || run.seed != (*ctx.seeds)[run.point][run.replicate]) {
+          if (it == m.running.end() ||
+              run.seed != (it->scenario ? it->seed : (*ctx.seeds)[run.point][run.replicate])) {
             fail(std::make_exception_ptr(std::runtime_error(
                 fmt::format("{} returned point {} replicate {} (seed {}), which it was not given", link_.describe(r),
                             run.point, run.replicate, run.seed))));
@@ -261,6 +265,10 @@ class Inbox final : public TaskSource {
 
 std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs) { return std::make_unique<RankRunner>(link, jobs); }
 
+void finish_ranks(RankLink& link, bool complete) {
+  for (int r = 1; r < link.size(); ++r) send(link, r, RankTag::kStop, complete ? "finished" : "stopped");
+}
+
 ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
   ServeOutcome outcome;
   auto lost_rank0 = [&] {
@@ -268,12 +276,24 @@ ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
                                 "{} stops; its unfinished runs were never journalled",
                                 link.describe(0), link.describe(link.rank())));
   };
-  // Rank 0's hello: its fingerprint, answered with ours and our threads.
-  bool hello = false;
+  // Rank 0's hello: its fingerprint, answered with ours and our threads. An experiment that runs its runs in
+  // rounds (calibrate) says hello for each round, and stop ("finished") instead once there are no more.
+  bool hello = false, signalled = false;
   while (!hello) {
-    while (std::optional<RankMessage> msg = link.receive())
-      if (msg->from == 0 && msg->tag == static_cast<int>(RankTag::kHello)) hello = true;
+    while (std::optional<RankMessage> msg = link.receive()) {
+      if (msg->from != 0) continue;
+      if (msg->tag == static_cast<int>(RankTag::kHello)) hello = true;
+      if (msg->tag == static_cast<int>(RankTag::kStop) && !hello) {
+        outcome.finished = true;
+        outcome.complete = msg->body == "finished";
+        return outcome;
+      }
+    }
     if (hello) break;
+    if (!signalled && ctx.stop && ctx.stop->load()) {  // between rounds: rank 0 stops the next one at once
+      send(link, 0, RankTag::kSignal, "a stop signal (SIGINT or SIGTERM)");
+      signalled = true;
+    }
     if (!link.wait(kWorkerWaitS).empty()) throw lost_rank0();
   }
   send(link, 0, RankTag::kHello, fmt::format("{} {}", ctx.fingerprint, jobs));
@@ -306,7 +326,7 @@ ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
   });
 
   send(link, 0, RankTag::kAsk, std::to_string(jobs));
-  bool stopped = false, signalled = false, reported = false;
+  bool stopped = false, reported = false;
   std::exception_ptr failure;
   try {
     for (;;) {
@@ -320,20 +340,28 @@ ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& ctx) {
         send(link, 0, RankTag::kFailed, exception_text(local_error));
         reported = true;
       }
-      if (!signalled && ctx.stop && ctx.stop->load()) {
-        send(link, 0, RankTag::kSignal, "a stop signal (SIGINT or SIGTERM)");
+      if (ctx.stop && ctx.stop->load()) {
+        if (!signalled) send(link, 0, RankTag::kSignal, "a stop signal (SIGINT or SIGTERM)");
         signalled = true;
         halt.store(true);
       }
       while (std::optional<RankMessage> msg = link.receive()) {
         if (msg->from != 0) continue;
         if (msg->tag == static_cast<int>(RankTag::kRun)) {
-          std::istringstream in(msg->body);
+          const std::size_t newline = msg->body.find('\n');
+          std::istringstream in(msg->body.substr(0, newline));
           RunTask t;
           in >> t.point >> t.replicate;
-          if (in && t.point >= 0 && t.point < static_cast<int>(ctx.seeds->size()) && t.replicate >= 0 &&
-              t.replicate < static_cast<int>((*ctx.seeds)[t.point].size()))
+          if (newline != std::string::npos && ctx.remake) {
+            const int point = t.point, replicate = t.replicate;
+            t = ctx.remake(msg->body.substr(newline + 1));  // its scenario and seed
+            t.point = point;
+            t.replicate = replicate;
+            if (in) inbox.push(t);
+          } else if (in && ctx.seeds && t.point >= 0 && t.point < static_cast<int>(ctx.seeds->size()) &&
+                     t.replicate >= 0 && t.replicate < static_cast<int>((*ctx.seeds)[t.point].size())) {
             inbox.push(t);
+          }
         } else if (msg->tag == static_cast<int>(RankTag::kStop)) {
           stopped = true;
           outcome.complete = msg->body == "complete";

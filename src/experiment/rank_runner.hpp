@@ -17,11 +17,18 @@ std::unique_ptr<SweepRunner> rank_runner(RankLink& link, int jobs);
 
 struct ServeOutcome {
   bool complete = false;  // rank 0 said the sweep is complete (rather than stopped)
+  // Rank 0 said stop before this round began (finish_ranks): an experiment of rounds is over, complete or not.
+  bool finished = false;
   RunnerStats stats;
 };
 
 // Any other rank: runs on `jobs` threads what rank 0 hands out, until rank 0 says stop. `context.fingerprint`
-// is this rank's plan's, which rank 0 checks against its own. Throws RankLost when rank 0 is lost.
+// is this rank's plan's, which rank 0 checks against its own. Throws RankLost when rank 0 is lost. An
+// experiment that runs its runs in rounds (calibrate: each a call of rank 0's runner) calls it again for each
+// round, until it returns `finished`.
 ServeOutcome serve_runs(RankLink& link, int jobs, const RunnerContext& context);
+
+// Rank 0 of an experiment of rounds, after its last: the other ranks' serve_runs return `finished`.
+void finish_ranks(RankLink& link, bool complete);
 
 }  // namespace stigmergy

@@ -4,12 +4,9 @@
 #include "stigmergy/sweep.hpp"
 
 #include <chrono>
-#include <condition_variable>
 #include <exception>
-#include <mutex>
-#include <thread>
-#include <utility>
 #include <filesystem>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -45,73 +42,6 @@ void check_options(const SweepOptions& o) {
     problems.push_back({"--shard", "", fmt::format("{}/{}", o.shard.index, o.shard.count), "must be K/N with 1 <= K <= N"});
   if (!problems.empty()) throw InputError(problems);
 }
-
-// Group commit: workers hand their finished runs' lines to one journal thread, which writes and fsyncs all
-// that are waiting at once. A worker never waits for the disk, so a sweep of short runs spends its workers'
-// time simulating; a run counts as done (progress, resume) once its line is durable.
-class JournalPump {
- public:
-  explicit JournalPump(JournalWriter& writer) : writer_(writer), thread_([this] { pump(); }) {}
-  ~JournalPump() { close(); }
-  JournalPump(const JournalPump&) = delete;
-  JournalPump& operator=(const JournalPump&) = delete;
-
-  // A finished run, written to its line by the journal thread (not by the worker, which goes on simulating).
-  // The run must stay unchanged until close().
-  void push(const SweepRun* run) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      pending_.push_back(run);
-    }
-    wake_.notify_one();
-  }
-  // Writes what is left and stops the thread; rethrows the failure of a write, if any.
-  void close() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      closing_ = true;
-    }
-    wake_.notify_one();
-    if (thread_.joinable()) thread_.join();
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  }
-  int durable_lines() const { return durable_.load(); }
-  const std::atomic<bool>& failed() const { return failed_; }
-
- private:
-  void pump() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [this] { return closing_ || !pending_.empty(); });
-      if (pending_.empty() && closing_) return;
-      const std::vector<const SweepRun*> runs = std::exchange(pending_, {});
-      lock.unlock();
-      if (!failed_.load()) {
-        try {
-          std::string lines;
-          for (const SweepRun* r : runs) lines += journal_run_line(*r);
-          const int count = static_cast<int>(runs.size());
-          writer_.append(lines);  // one write and one fsync for every line waiting
-          durable_.fetch_add(count);
-        } catch (...) {
-          error_ = std::current_exception();
-          failed_.store(true);  // stops the workers; nothing follows a failed append (JournalWriter)
-        }
-      }
-      lock.lock();
-    }
-  }
-
-  JournalWriter& writer_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::vector<const SweepRun*> pending_;
-  bool closing_ = false;
-  std::atomic<int> durable_{0};
-  std::atomic<bool> failed_{false};
-  std::exception_ptr error_;
-  std::thread thread_;  // last: it starts once the rest is built
-};
 
 }  // namespace
 
@@ -234,7 +164,7 @@ SweepOutcome sweep(const SweepOptions& o) {
   ctx.on_done = [&](SweepRun&& r) {
     SweepRun& slot = runs[r.point][r.replicate];  // its own slot: no other thread touches it
     slot = std::move(r);
-    pump.push(&slot);
+    pump.push([&slot] { return journal_run_line(slot); });
   };
   ctx.tick = [&] {
     if (o.on_progress)

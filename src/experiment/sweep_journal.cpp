@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -113,7 +114,8 @@ std::string journal_run_line(const SweepRun& r) {
 
 SweepRun parse_journal_run_line(const std::string& line) { return parse_run(nlohmann::json::parse(line)); }
 
-JournalContents read_journal(const std::string& path) {
+std::uint64_t read_journal_lines(const std::string& path, const std::function<void(int, const nlohmann::json&)>& parse,
+                                 bool& torn_tail) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     fail(path, "is not a regular file; delete it or run without --resume");
@@ -123,7 +125,8 @@ JournalContents read_journal(const std::string& path) {
   buffer << f.rdbuf();
   const std::string text = buffer.str();
 
-  JournalContents c;
+  std::uint64_t valid_bytes = 0;
+  torn_tail = false;
   std::size_t start = 0;
   for (int line = 1; start < text.size(); ++line) {
     const std::size_t end = text.find('\n', start);
@@ -131,18 +134,16 @@ JournalContents read_journal(const std::string& path) {
     const std::string_view body(text.data() + start, (complete ? end : text.size()) - start);
     try {
       if (!complete) throw std::runtime_error("no end of line");
-      const nlohmann::json j = nlohmann::json::parse(body);
-      if (line == 1)
-        c.header = parse_header(j);
-      else
-        c.runs.push_back(parse_run(j));
-      c.valid_bytes = end + 1;
+      parse(line, nlohmann::json::parse(body));
+      valid_bytes = end + 1;
+    } catch (const InputError&) {
+      throw;
     } catch (const std::exception& e) {
       // The last line may be torn by a kill in the middle of its write (a line and its newline go in one
       // write, so a torn one has no newline): it was never counted as done. A whole line that does not parse
       // is damage, not a kill.
       if (!complete) {
-        c.torn_tail = true;
+        torn_tail = true;
         break;
       }
       fail(path, fmt::format("line {} is not a journal line ({}); delete the file or run without --resume", line,
@@ -150,6 +151,20 @@ JournalContents read_journal(const std::string& path) {
     }
     start = end + 1;
   }
+  return valid_bytes;
+}
+
+JournalContents read_journal(const std::string& path) {
+  JournalContents c;
+  c.valid_bytes = read_journal_lines(
+      path,
+      [&](int line, const nlohmann::json& j) {
+        if (line == 1)
+          c.header = parse_header(j);
+        else
+          c.runs.push_back(parse_run(j));
+      },
+      c.torn_tail);
   if (!c.header) c.runs.clear();
   return c;
 }
@@ -188,6 +203,55 @@ void JournalWriter::append(const std::string& line) {
     fail(path_, broken_);
   }
   size_ += static_cast<off_t>(line.size());
+}
+
+JournalPump::JournalPump(JournalWriter& writer) : writer_(writer), thread_([this] { pump(); }) {}
+
+JournalPump::~JournalPump() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void JournalPump::push(std::function<std::string()> make_line) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back(std::move(make_line));
+  }
+  wake_.notify_one();
+}
+
+void JournalPump::close() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+}
+
+void JournalPump::pump() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return closing_ || !pending_.empty(); });
+    if (pending_.empty() && closing_) return;
+    const std::vector<std::function<std::string()>> lines = std::exchange(pending_, {});
+    lock.unlock();
+    if (!failed_.load()) {
+      try {
+        std::string text;
+        for (const auto& make_line : lines) text += make_line();
+        writer_.append(text);  // one write and one fsync for every line waiting
+        durable_.fetch_add(static_cast<int>(lines.size()));
+      } catch (...) {
+        error_ = std::current_exception();
+        failed_.store(true);  // stops the workers; nothing follows a failed append (JournalWriter)
+      }
+    }
+    lock.lock();
+  }
 }
 
 }  // namespace stigmergy

@@ -4,11 +4,18 @@
 // discards.
 #pragma once
 
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "stigmergy/world.hpp"
 
@@ -63,6 +70,14 @@ struct JournalContents {
 // Throws InputError naming the file and line when a line other than the last is not a journal line.
 JournalContents read_journal(const std::string& path);
 
+// The whole lines of a journal file, in order, each as JSON to `parse` with its line number (1: the header): a
+// journal of any kind (a sweep's, a calibration's). A last line without its newline is torn (torn_tail; a kill
+// part way through its write) and skipped; a whole line that is not JSON, or that `parse` refuses by throwing,
+// is damage: an InputError naming the file and line (an InputError from `parse` is passed on as it is). Returns
+// the bytes up to the end of the last good line.
+std::uint64_t read_journal_lines(const std::string& path, const std::function<void(int, const nlohmann::json&)>& parse,
+                                 bool& torn_tail);
+
 // Appends whole lines, each fsync'd before append returns (the newline last, so a torn line has none);
 // thread-safe.
 class JournalWriter {
@@ -83,6 +98,38 @@ class JournalWriter {
   off_t size_ = 0;        // the end of the last whole line
   std::string broken_;    // why an earlier append failed, or empty
   std::mutex mutex_;
+};
+
+// Group commit: workers hand their finished runs' lines to one journal thread, which writes and fsyncs all that
+// are waiting at once. A worker never waits for the disk, so an experiment of short runs spends its workers'
+// time simulating; a run counts as done (progress, resume) once its line is durable.
+class JournalPump {
+ public:
+  explicit JournalPump(JournalWriter& writer);
+  ~JournalPump();
+  JournalPump(const JournalPump&) = delete;
+  JournalPump& operator=(const JournalPump&) = delete;
+
+  // A line to append, made on the journal thread (not by the worker, which goes on simulating): whatever
+  // `make_line` reads must stay unchanged until close().
+  void push(std::function<std::string()> make_line);
+  // Writes what is left and stops the thread; rethrows the failure of a write, if any.
+  void close();
+  int durable_lines() const { return durable_.load(); }
+  const std::atomic<bool>& failed() const { return failed_; }
+
+ private:
+  void pump();
+
+  JournalWriter& writer_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<std::function<std::string()>> pending_;
+  bool closing_ = false;
+  std::atomic<int> durable_{0};
+  std::atomic<bool> failed_{false};
+  std::exception_ptr error_;
+  std::thread thread_;  // last: it starts once the rest is built
 };
 
 }  // namespace stigmergy

@@ -97,7 +97,7 @@ std::vector<RunTask> shard_tasks(const SweepPlan& plan, const Shard& shard, cons
   std::vector<RunTask> tasks;
   for (int r = 0; r < plan.replicates; ++r)
     for (int p = 0; p < plan.points; ++p)
-      if (!done[p][r] && in_shard(plan, shard, p, r)) tasks.push_back({p, r});
+      if (!done[p][r] && in_shard(plan, shard, p, r)) tasks.push_back({p, r, nullptr, 0});
   return tasks;
 }
 

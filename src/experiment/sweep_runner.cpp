@@ -69,8 +69,10 @@ RunnerStats run_threads(int threads, TaskSource& source, const RunnerContext& ct
         const Clock::time_point start = Clock::now();
         const double cpu_start = thread_cpu_s();
         SweepRun r;
-        const bool done = execute_run((*ctx.scenarios)[t->point], (*ctx.seeds)[t->point][t->replicate], t->point,
-                                      t->replicate, ctx.check_invariants, stopping, r, ctx.threads);
+        const Scenario& scenario = t->scenario ? *t->scenario : (*ctx.scenarios)[t->point];
+        const std::uint64_t seed = t->scenario ? t->seed : (*ctx.seeds)[t->point][t->replicate];
+        const bool done =
+            execute_run(scenario, seed, t->point, t->replicate, ctx.check_invariants, stopping, r, ctx.threads);
         simulation_s += seconds_since(start);
         simulation_cpu_s += thread_cpu_s() - cpu_start;
         if (!done) break;

@@ -19,6 +19,10 @@ namespace stigmergy {
 struct RunTask {
   int point = 0;
   int replicate = 0;
+  // A run made as the experiment goes (calibrate's particles): its own scenario and seed, instead of the plan's
+  // scenarios[point] and seeds[point][replicate].
+  std::shared_ptr<const Scenario> scenario;
+  std::uint64_t seed = 0;
 };
 
 struct RunnerContext {
@@ -35,6 +39,10 @@ struct RunnerContext {
   std::function<void()> tick;
   // Rank 0 of an MPI job: what the other ranks must have computed too (the experiment's fingerprint).
   std::string fingerprint;
+  // Tasks that carry their scenario (RunTask::scenario) cross MPI ranks as text: rank 0 describes each (one
+  // line), and the rank that runs it remakes the task from that line (a bad line throws InputError).
+  std::function<std::string(const RunTask&)> describe;
+  std::function<RunTask(const std::string&)> remake;
   double tick_period_s = 0.25;
 };
 
