@@ -561,7 +561,8 @@ const std::vector<BadInput>& cases() {
        nullptr,
        {"plot", "{dir}"},
        {"DIR = {dir}: an output directory of `stigmergy run --out` (minutes.csv, run.json), of `stigmergy reproduce` "
-        "(curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"}},
+        "(curves.csv), of `stigmergy sweep` (design.csv, points.csv) or of `stigmergy calibrate` (generations.csv, "
+        "posterior.csv)"}},
 #ifdef STIGMERGY_VIEW_BINARY
       // stigmergy view: checked before any window opens (so with or without a display).
       {"ViewReplayDirMissing", nullptr, {"view", "--replay", "{dir}/nothing"},

@@ -132,7 +132,7 @@ TEST_F(SweepMpi, ReproduceUnderTwoAndThreeRanksGivesTheFilesOfOneWorker) {
 TEST_F(SweepMpi, OtherCommandsAreRefusedAcrossRanks) {
   const CliResult r = under_mpi(2, {"run", "--scenario", std::string(STIGMERGY_DATA_DIR) + "/scenarios/paper.toml"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("only sweep and reproduce run across MPI ranks"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only sweep, reproduce and calibrate run across MPI ranks"), std::string::npos) << r.err;
 }
 
 #ifdef STIGMERGY_MPIEXEC

@@ -22,8 +22,9 @@ Action add_reproduce_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
 Action add_merge_command(CLI::App& app);
+Action add_calibrate_command(CLI::App& app);
 
-// The MPI job this process is a rank of, for sweep and reproduce under mpirun or srun (main.cpp joins it
+// The MPI job this process is a rank of, for sweep, reproduce and calibrate under mpirun or srun (main.cpp joins it
 // before the command runs); null otherwise.
 MpiJob* current_mpi_job();
 // argv: the command line as typed, handed on to stigmergy-view.

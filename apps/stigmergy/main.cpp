@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   const cli::Action plot = cli::add_plot_command(app);
   const cli::Action sweep = cli::add_sweep_command(app);
   const cli::Action merge = cli::add_merge_command(app);
+  const cli::Action calibrate = cli::add_calibrate_command(app);
   const cli::Action view = cli::add_view_command(app, argc, argv);
   try {
     app.parse(argc, argv);
@@ -71,7 +72,8 @@ int main(int argc, char** argv) {
   }
   // MPI only for the commands that use it, and only when a launcher started us: nothing of MPI is loaded
   // otherwise (mpi_job.hpp).
-  const bool across_ranks = app.got_subcommand("sweep") || app.got_subcommand("reproduce");
+  const bool across_ranks =
+      app.got_subcommand("sweep") || app.got_subcommand("reproduce") || app.got_subcommand("calibrate");
   const MpiLaunch launch = detect_mpi_launch();
   std::unique_ptr<MpiJob> job;
   try {
@@ -82,8 +84,8 @@ int main(int argc, char** argv) {
       // Each rank would do the same work into the same files: refuse, from rank 0 alone.
       if (launch.rank <= 0)
         std::fprintf(stderr,
-                     "stigmergy: error: %s: started as one of %d MPI processes (%s), but only sweep and reproduce run "
-                     "across MPI ranks: start it without mpirun or srun\n",
+                     "stigmergy: error: %s: started as one of %d MPI processes (%s), but only sweep, reproduce and "
+                     "calibrate run across MPI ranks: start it without mpirun or srun\n",
                      app.get_subcommands().front()->get_name().c_str(), launch.size, launch.variable.c_str());
       return 2;
     }
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("plot")) return plot();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("merge")) return merge();
+    if (app.got_subcommand("calibrate")) return calibrate();
     if (app.got_subcommand("view")) return view();
     return 2;
   } catch (const InputError& e) {

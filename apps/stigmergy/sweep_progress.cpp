@@ -101,7 +101,88 @@ class ProgressPrinter {
   int last_decile_ = -1;
 };
 
+// A calibration's line: its total is unknown until the last generation, so the ETA is the generation's, from
+// the particles accepted so far (generation 0, which accepts every proposal, from its runs).
+class CalibrationPrinter {
+ public:
+  void operator()(const CalibrateProgress& p) {
+    std::string eta = "--:--";
+    if (p.accepted > 0 && p.accepted < p.population)
+      eta = clock_text(p.generation_elapsed_s / p.accepted * (p.population - p.accepted));
+    const std::string epsilon = std::isinf(p.epsilon) ? std::string("inf") : fmt::format("{:.4g}", p.epsilon);
+    const std::string text =
+        fmt::format("generation {}/{} (epsilon {}): {}/{} accepted of {} proposed, {} runs, {} elapsed, generation ETA {}",
+                    p.generation, p.generations, epsilon, p.accepted, p.population, p.evaluated, p.runs,
+                    clock_text(p.elapsed_s), eta);
+    if (tty_) {
+      if (p.elapsed_s - last_s_ < 0.25 && p.generation == last_generation_) return;
+      std::fprintf(stderr, "\r%s\033[K", text.c_str());
+      drawn_ = true;
+    } else {
+      if (p.generation == last_generation_ && p.elapsed_s - last_s_ < 10.0) return;
+      std::fprintf(stderr, "calibrate: %s\n", text.c_str());
+    }
+    std::fflush(stderr);
+    last_s_ = p.elapsed_s;
+    last_generation_ = p.generation;
+  }
+  void finish() {
+    if (drawn_) std::fputc('\n', stderr);
+    drawn_ = false;
+  }
+
+ private:
+  bool tty_ = ::isatty(STDERR_FILENO) != 0;
+  bool drawn_ = false;
+  double last_s_ = -std::numeric_limits<double>::infinity();
+  int last_generation_ = -1;
+};
+
 }  // namespace
+
+int run_calibration_with_progress(CalibrateOptions o) {
+  o.stop = &g_stop;
+  const bool worker = o.mpi && o.mpi->rank() != 0;
+  CalibrationPrinter printer;
+  if (!worker) o.on_progress = [&](const CalibrateProgress& p) { printer(p); };
+  o.on_note = [&](const std::string& text) {
+    printer.finish();
+    std::fprintf(stderr, "stigmergy: note: %s\n", text.c_str());
+  };
+  g_stop.store(false);
+  g_signal = 0;
+  CalibrateOutcome outcome;
+  {
+    const StopSignals signals;
+    outcome = calibrate(o);
+  }
+  printer.finish();
+  const int signal = g_signal;
+  if (worker) return outcome.complete ? 0 : 128 + (signal ? signal : SIGTERM);
+  const std::string journal = (std::filesystem::path(o.out_dir) / kSweepJournal).string();
+  if (!outcome.complete) {
+    const std::string by = !outcome.stopped_by.empty() ? " (" + outcome.stopped_by + ")"
+                           : signal == SIGINT          ? std::string(" by SIGINT")
+                           : signal == SIGTERM         ? std::string(" by SIGTERM")
+                                                       : std::string();
+    std::fprintf(stderr, "stigmergy: stopped%s: %lld runs kept in %s; continue with the same options and --resume\n",
+                 by.c_str(), static_cast<long long>(outcome.runs), journal.c_str());
+    return 128 + (signal ? signal : SIGINT);
+  }
+  const double capacity_s = outcome.wall_s * outcome.jobs;
+  std::string where = fmt::format("{} workers", outcome.jobs);
+  if (outcome.ranks > 1 || o.mpi)
+    where = fmt::format("{} MPI ranks ({} workers; runs per rank {})", outcome.ranks, outcome.jobs,
+                        fmt::join(outcome.runs_by_rank, ", "));
+  fmt::print("calibrate: {} generation{} (stopped by {}), the posterior is generation {}; {} runs ({} resumed, {} "
+             "computed; {} saved by early rejection) in {:.1f} s on {}; simulation {:.1f} s = {:.0f}% of wall x "
+             "workers ({:.1f} s of CPU); results in {}\n",
+             outcome.generations, outcome.generations == 1 ? "" : "s", outcome.stop_reason, outcome.posterior,
+             outcome.runs, outcome.resumed_runs, outcome.computed_runs, outcome.runs_saved, outcome.wall_s, where,
+             outcome.simulation_s, capacity_s > 0 ? 100.0 * outcome.simulation_s / capacity_s : 0.0,
+             outcome.simulation_cpu_s, o.out_dir);
+  return 0;
+}
 
 int run_sweep_with_progress(SweepOptions o, const std::string& what) {
   o.stop = &g_stop;

@@ -6,14 +6,20 @@
 // target, on the sweep's engine: the same runner, journal, seeds and statistics.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "stigmergy/invariants.hpp"
 
 #include "stigmergy/scenario.hpp"
 #include "stigmergy/sweep.hpp"
 
 namespace stigmergy {
+
+class MpiJob;  // stigmergy/mpi_job.hpp
 
 // What a target measures of a setting's runs (each a Kaplan-Meier median or a median across replicates, as
 // reproduce's claims read them).
@@ -59,6 +65,9 @@ struct Calibration {
   std::string name;
   std::string source;  // the calibration file, for messages
   Scenario scenario;   // the base: the scenario file with the calibration's seed and cap
+  std::string scenario_file;       // as the file names it (empty: the built-in paper scenario)
+  std::uint64_t scenario_seed = 1;  // the scenario file's own seed and cap, which calibrated.toml keeps
+  int scenario_max_minutes = 1440;
   int replicates = 10;  // runs per setting for each particle
   int population = 200;
   int generations = 8;        // at most
@@ -82,5 +91,64 @@ Scenario calibration_scenario(const Calibration& c, int setting, const std::vect
 
 // A parameter's value as a run uses it: rounded to the nearest whole number for an integer key.
 KeyValue parameter_value(const CalibrationParameter& p, double theta);
+
+struct CalibrateProgress {
+  int generation = 0;     // under way
+  int generations = 0;    // at most
+  double epsilon = 0.0;   // its tolerance (infinite in generation 0)
+  int accepted = 0;       // of the population, so far
+  int population = 0;
+  std::int64_t evaluated = 0;  // proposals, so far
+  std::int64_t runs = 0;       // journalled in all, resumed ones included
+  std::int64_t resumed_runs = 0;
+  double elapsed_s = 0.0;             // of this call
+  double generation_elapsed_s = 0.0;  // since the generation began
+};
+
+struct CalibrateOptions {
+  Calibration calibration;
+  int jobs = 1;  // runs at once in this process (each rank's, under MPI)
+  std::string out_dir;
+  bool resume = false;
+  bool check_invariants = kInvariantsByDefault;
+  // Set (by a signal handler) to stop: no new run starts, the runs under way are abandoned at their next minute
+  // record; the journalled runs are kept for --resume.
+  const std::atomic<bool>* stop = nullptr;
+  double progress_period_s = 0.25;
+  std::function<void(const CalibrateProgress&)> on_progress;  // from the calling thread
+  std::function<void(const std::string&)> on_note;            // resumed runs
+  // Called once the result files are staged (the journal linked in): what it writes there (figures,
+  // report.html) is moved into out_dir with them.
+  std::function<void(const std::string& dir)> on_files;
+  // One rank of an MPI job, or null. Every rank calls calibrate() with the same calibration; rank 0 proposes the
+  // particles, hands their runs out as ranks ask, journals them and writes the files; the others run what they
+  // are given. Call it from the thread that joined the job.
+  MpiJob* mpi = nullptr;
+};
+
+struct CalibrateOutcome {
+  bool complete = false;   // ran to a stopping rule and wrote the files
+  int generations = 0;     // complete generations
+  int posterior = -1;      // the generation the posterior is (the last complete one)
+  std::string stop_reason; // "generations", "min_acceptance" or "stopped"
+  std::int64_t runs = 0;          // of the calibration, the resumed ones included
+  std::int64_t resumed_runs = 0;  // taken from the journal
+  std::int64_t computed_runs = 0; // simulated in this call
+  std::int64_t runs_saved = 0;    // that early rejection did not need to simulate
+  double wall_s = 0.0;            // of this call, from the first proposal to the last result
+  double simulation_s = 0.0;      // wall time inside the runs, summed over workers (every rank's)
+  double simulation_cpu_s = 0.0;  // the same in thread CPU time
+  int jobs = 1;                   // workers (every rank's, under MPI)
+  int ranks = 1;
+  int rank = 0;
+  std::vector<int> runs_by_rank;  // rank 0: the runs each rank computed in this call
+  std::string stopped_by;         // rank 0: the rank whose stop signal stopped the job, if one did
+};
+
+// Runs the calibration into options.out_dir: the journal while it runs, then particles.csv, generations.csv,
+// posterior.csv, posterior_summary.csv and calibrated.toml (and through on_files the figures and report.html),
+// staged and moved into place together. Bad options, or a journal of another calibration on --resume, are
+// InputError.
+CalibrateOutcome calibrate(const CalibrateOptions& options);
 
 }  // namespace stigmergy

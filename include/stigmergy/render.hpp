@@ -127,11 +127,21 @@ void write_reproduce_figures(const std::string& dir);
 // claims-map.{gp,png,svg} when the sweep judged the paper's claims.
 void write_sweep_figures(const std::string& dir);
 
+// A calibration directory (particles.csv, posterior.csv, generations.csv, posterior_summary.csv):
+// marginals.{gp,png,svg} (each parameter's marginal posterior in every generation, from marginals.csv, which it
+// writes), pairs.{gp,png,svg} (the last generation's pairwise scatter) and progress.{gp,png,svg} (epsilon and
+// the acceptance rate against generation).
+void write_calibration_figures(const std::string& dir);
+
 // ---- Output directories ----
 
-enum class OutputKind { kRun, kReproduce, kSweep, kUnknown };
-// minutes.csv + run.json: a run; curves.csv: a reproduce; design.csv + points.csv: a sweep.
+enum class OutputKind { kRun, kReproduce, kSweep, kCalibration, kUnknown };
+// minutes.csv + run.json: a run; curves.csv: a reproduce; design.csv + points.csv: a sweep; generations.csv +
+// posterior.csv: a calibration.
 OutputKind output_kind(const std::string& dir);
+
+// What `stigmergy plot` and the report say a directory must be when it is none of these.
+extern const char* const kOutputKinds;
 
 // The scenario of a run directory, from its run.json (the fields a picture needs; the rest defaults).
 Scenario recorded_scenario(const std::string& dir);

@@ -177,6 +177,9 @@ class Reader {
         throw InputError(named);
       }
     }
+    c_.scenario_file = scenario_file_;
+    c_.scenario_seed = c_.scenario.seed;
+    c_.scenario_max_minutes = c_.scenario.measure.max_minutes;
     c_.scenario.seed = seed_;
     if (max_minutes_) c_.scenario.measure.max_minutes = *max_minutes_;
     validate(c_.scenario);

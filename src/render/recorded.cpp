@@ -27,11 +27,16 @@ void take(const nlohmann::json& j, const char* key, T& into) {
 
 }  // namespace
 
+const char* const kOutputKinds =
+    "an output directory of `stigmergy run --out` (minutes.csv, run.json), of `stigmergy reproduce` (curves.csv), of "
+    "`stigmergy sweep` (design.csv, points.csv) or of `stigmergy calibrate` (generations.csv, posterior.csv)";
+
 OutputKind output_kind(const std::string& dir) {
   const fs::path d(dir);
   if (fs::exists(d / "minutes.csv") && fs::exists(d / "run.json")) return OutputKind::kRun;
   if (fs::exists(d / "curves.csv")) return OutputKind::kReproduce;
   if (fs::exists(d / "design.csv") && fs::exists(d / "points.csv")) return OutputKind::kSweep;
+  if (fs::exists(d / "generations.csv") && fs::exists(d / "posterior.csv")) return OutputKind::kCalibration;
   return OutputKind::kUnknown;
 }
 
@@ -164,11 +169,15 @@ std::vector<std::string> plot_output_dir(const std::string& dir, const PlotOptio
   std::vector<std::string> notes;
   if (std::error_code ec; !fs::is_directory(dir, ec)) throw InputError(Problem{"DIR", "", dir, "no such directory"});
   const OutputKind kind = output_kind(dir);
-  if (kind == OutputKind::kUnknown)
-    throw InputError(Problem{"DIR", "", dir,
-                             "an output directory of `stigmergy run --out` (minutes.csv, run.json), of "
-                             "`stigmergy reproduce` (curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"});
+  if (kind == OutputKind::kUnknown) throw InputError(Problem{"DIR", "", dir, kOutputKinds});
   require_gnuplot();  // before anything is redrawn, so that a missing gnuplot changes nothing
+  if (kind == OutputKind::kCalibration) {
+    if (!options.snapshot_minutes.empty())
+      notes.push_back("--snapshots ignored: a calibration directory records no arena states");
+    write_calibration_figures(dir);
+    write_report(dir);
+    return notes;
+  }
   if (kind == OutputKind::kSweep) {
     if (!options.snapshot_minutes.empty())
       notes.push_back("--snapshots ignored: a sweep directory records no arena states");

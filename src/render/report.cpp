@@ -483,6 +483,59 @@ std::string sweep_report(const fs::path& dir) {
   return page(sweep_title(dir), lead, body);
 }
 
+// A calibration: the posterior (posterior_summary.csv), how well it meets each target (targets.csv), the
+// figures, the generations and calibrated.toml.
+std::string calibration_report(const fs::path& dir) {
+  std::string name = "a calibration";
+  const fs::path journal = dir / ".journal.jsonl";
+  if (fs::exists(journal)) {
+    std::ifstream in(journal);
+    std::string line;
+    if (std::getline(in, line)) {
+      try {
+        name = nlohmann::json::parse(line).value("calibration", name);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  const Csv generations = read_csv((dir / "generations.csv").string());
+  const Csv posterior = read_csv((dir / "posterior.csv").string());
+  const int complete = generations.column("complete");
+  int done = 0;
+  for (const auto& row : generations.rows) done += row[complete] == "1" ? 1 : 0;
+  const std::string lead = fmt::format(
+      "ABC-SMC (Beaumont et al. 2009, with Del Moral et al. 2012's adaptive tolerance): {} generation{} of {} "
+      "particles; the posterior is the last complete one. Every particle of every generation is in particles.csv.",
+      done, done == 1 ? "" : "s", posterior.rows.size());
+  std::string body;
+  if (fs::exists(dir / "posterior_summary.csv"))
+    body += "<h2>Posterior</h2>\n<p>Per parameter: its prior, and the weighted posterior median with its 5% and 95% "
+            "points (posterior_summary.csv); <code>calibrated</code> is the value calibrated.toml sets.</p>\n" +
+            csv_table(read_csv((dir / "posterior_summary.csv").string()));
+  if (fs::exists(dir / "targets.csv"))
+    body += "<h2>Targets</h2>\n<p>Per target: the value observed in the paper, its scale (the distance adds "
+            "((simulated - observed) / scale)^2), and the posterior's simulated values: weighted median, 5% and 95% "
+            "points (targets.csv).</p>\n" +
+            csv_table(read_csv((dir / "targets.csv").string()));
+  body += figure(dir, "marginals",
+                 "Each parameter's marginal posterior in every generation (weighted histograms over the prior's "
+                 "range; early generations faint). Redraw: <code>gnuplot marginals.gp</code>.");
+  body += figure(dir, "pairs",
+                 "The posterior's particles, parameter against parameter, each point's area by its weight. Redraw: "
+                 "<code>gnuplot pairs.gp</code>.");
+  body += figure(dir, "progress",
+                 "The tolerance epsilon and the share of proposals accepted in each generation. Redraw: "
+                 "<code>gnuplot progress.gp</code>.");
+  body += "<h2>Generations</h2>\n<p>generations.csv: proposals up to the last one accepted, the effective sample size "
+          "of the weights, the runs simulated (every proposal evaluated), the runs early rejection saved, and their "
+          "CPU seconds.</p>\n" +
+          csv_table(generations);
+  if (fs::exists(dir / "calibrated.toml"))
+    body += "<h2>The calibrated scenario</h2>\n<details><summary>calibrated.toml</summary><pre>" +
+            escape(read_whole_file((dir / "calibrated.toml").string())) + "</pre></details>\n";
+  return page(fmt::format("stigmergy calibrate: {}", name), lead, body);
+}
+
 }  // namespace
 
 void write_report(const std::string& dir) {
@@ -498,10 +551,11 @@ void write_report(const std::string& dir) {
     case OutputKind::kSweep:
       html = sweep_report(d);
       break;
+    case OutputKind::kCalibration:
+      html = calibration_report(d);
+      break;
     case OutputKind::kUnknown:
-      throw InputError(Problem{"DIR", "", dir,
-                               "an output directory of `stigmergy run --out` (minutes.csv, run.json), of "
-                               "`stigmergy reproduce` (curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"});
+      throw InputError(Problem{"DIR", "", dir, kOutputKinds});
   }
   write_file_atomic((d / "report.html").string(), html);
 }
