@@ -16,9 +16,9 @@
 
 #include "experiment/abc_smc.hpp"
 #include "experiment/calibration_journal.hpp"
-#include "experiment/calibration_results.hpp"
+#include "report/calibration_results.hpp"
 #include "experiment/calibration_runs.hpp"
-#include "experiment/rank_runner.hpp"
+#include "cluster/rank_runner.hpp"
 #include "experiment/sweep_journal.hpp"
 #include "experiment/sweep_runner.hpp"
 #include "stigmergy/calibration.hpp"

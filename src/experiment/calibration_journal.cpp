@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "experiment/reproduce_report.hpp"
+#include "report/reproduce_report.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/sweep.hpp"

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "experiment/reproduce_report.hpp"
+#include "report/reproduce_report.hpp"
 #include "render/csv.hpp"
 #include "render/gnuplot.hpp"
 #include "stigmergy/error.hpp"

@@ -1,13 +1,13 @@
 // particles.csv, generations.csv, posterior.csv, posterior_summary.csv and calibrated.toml of a calibration.
-#include "experiment/calibration_results.hpp"
+#include "report/calibration_results.hpp"
 
 #include <cmath>
 #include <cstdlib>
 
 #include <fmt/format.h>
 
-#include "experiment/reproduce_report.hpp"
-#include "experiment/sweep_report.hpp"
+#include "report/reproduce_report.hpp"
+#include "report/sweep_report.hpp"
 #include "io/scenario_toml.hpp"
 #include "stigmergy/error.hpp"
 
