@@ -1,9 +1,9 @@
 # The Python module: build/python/stigmergy/ is the package (the .py files copied from python/stigmergy/,
 # the extension _stigmergy built here), importable with PYTHONPATH=build/python.
 pybind11_add_module(_stigmergy MODULE src/module.cpp src/scenario.cpp src/controllers.cpp src/views.cpp
-  src/simulation.cpp src/sweep.cpp)
+  src/simulation.cpp src/sweep.cpp src/calibrate.cpp src/toml_dict.cpp)
 target_link_libraries(_stigmergy PRIVATE stigmergy_core tomlplusplus::tomlplusplus)
-# The engine's own src/ too: src/io/experiment_file.hpp reads a dict as an experiment file's TOML table.
+# The engine's own src/ too: src/io/experiment_file.hpp and calibration_file.hpp read a dict as a file's TOML table.
 target_include_directories(_stigmergy PRIVATE src ${CMAKE_SOURCE_DIR}/src)
 set(STIGMERGY_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/stigmergy)
 set_target_properties(_stigmergy PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${STIGMERGY_PYTHON_PACKAGE})

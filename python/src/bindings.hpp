@@ -68,6 +68,7 @@ void bind_controllers(py::module_& m);
 void bind_views(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_sweep(py::module_& m);
+void bind_calibrate(py::module_& m);
 
 // controllers.cpp: the Python controllers behind the Controller interface.
 // Turns `controller` (an object with decide_batch, or a factory called once per robot) into adapters for

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_stigmergy, m) {
   bind_views(m);
   bind_simulation(m);
   bind_sweep(m);
+  bind_calibrate(m);
 }

@@ -10,7 +10,8 @@ A thin layer over the C++ engine that the ``stigmergy`` command line uses::
     sim.robots.pose                        # read-only numpy view (N x 3) over the engine's memory
 
 Controllers can be written in Python (see examples/random_walk.py); many runs go to C++ threads with
-run_many(); experiments of one's own (`stigmergy sweep`) give DataFrames with sweep(). Everything here is documented in README.md, section "Python".
+run_many(); experiments of one's own (`stigmergy sweep`) give DataFrames with sweep(), and calibrations
+(`stigmergy calibrate`) with calibrate(). Everything here is documented in README.md, section "Python".
 """
 
 import importlib.util as _importlib_util
@@ -59,9 +60,11 @@ except ImportError as error:
     raise
 
 from ._sweep import SweepResult, sweep  # noqa: E402
+from ._calibrate import CalibrationResult, calibrate  # noqa: E402
 
 __all__ = [
     "Clusters", "Command", "ControllerError", "ControllerState", "InputError", "InvariantViolation", "Motion",
     "Outcome", "Pose", "Pucks", "Readings", "ReadingsBatch", "Rng", "Robots", "Scenario", "Simulation",
     "controller_names", "run_many", "stop", "track_from", "turn_on_spot", "SweepResult", "sweep",
+    "CalibrationResult", "calibrate",
 ]

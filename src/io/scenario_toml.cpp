@@ -27,8 +27,9 @@ std::string toml_string(const std::string& s) {
 std::string toml_value(const Json& v) {
   if (v.is_string()) return toml_string(v.get<std::string>());
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  if (v.is_number_integer()) return fmt::format("{}", v.get<std::int64_t>());
+  // (A TOML integer is 64-bit signed: a seed of a scenario file is below 2^63.)
   if (v.is_number_unsigned()) return fmt::format("{}", v.get<std::uint64_t>());
+  if (v.is_number_integer()) return fmt::format("{}", v.get<std::int64_t>());
   if (v.is_number_float()) {
     // fmt's shortest round trip: "0.05", "1e-05", "inf"; a whole number gets ".0", so that it stays a float.
     std::string text = fmt::format("{}", v.get<double>());
@@ -78,6 +79,7 @@ std::string scenario_toml(const Scenario& s, const std::string& network_file,
                           const std::map<std::string, std::string>& comments) {
   Json j = to_json(s);
   j.erase("source");
+  j.erase("network");  // the network's values: a scenario file names the network's file instead
   Json ordered;
   for (const auto& [k, v] : j.items()) {
     ordered[k] = v;

@@ -63,6 +63,25 @@ double rounded(const CalibrationParameter& p, double x) {
   return std::strtod(fmt::format("{:.{}g}", x, kCalibratedDigits).c_str(), nullptr);
 }
 
+// `text` as "# " lines of at most 116 characters, broken between words.
+std::string comment_block(const std::string& text) {
+  std::string out, line;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && line.size() + 1 + word.size() > 114) {
+      out += "# " + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  if (!line.empty()) out += "# " + line + "\n";
+  return out;
+}
+
 bool same_network(Network a, Network b) {
   a.name = b.name;
   a.source = b.source;
@@ -146,14 +165,15 @@ CalibrationFiles make_calibration_files(const Calibration& c, const AbcResult& r
   const bool own_network = !same_network(calibrated.network, default_network());
   for (const CalibrationParameter& p : c.parameters)
     if (p.key.rfind("network.", 0) == 0) comments.erase(p.key);  // in the network file
-  f.calibrated_toml = fmt::format(
-      "# calibrated.toml: the scenario that `stigmergy calibrate` found for the calibration \"{}\" ({}):\n"
-      "# each parameter at its weighted posterior median of generation {} ({} particles, epsilon {}){}, the rest as\n"
-      "# the calibration's scenario ({}) has it. The posterior: posterior.csv and posterior_summary.csv.\n"
-      "{}",
-      c.name, c.source, post.index, post.particles.size(), num(post.epsilon),
-      was_rounded ? fmt::format(",\n# rounded to {} significant digits", kCalibratedDigits) : std::string(),
-      c.scenario_file.empty() ? std::string("the built-in paper scenario") : c.scenario_file, lines);
+  f.calibrated_toml =
+      comment_block(fmt::format(
+          "calibrated.toml: the scenario that `stigmergy calibrate` found for the calibration \"{}\" ({}): each "
+          "parameter at its weighted posterior median in generation {} ({} particles, epsilon {}){}; everything else "
+          "as the calibration's scenario ({}) has it. The posterior is in posterior.csv and posterior_summary.csv.",
+          c.name, c.source, post.index, post.particles.size(), num(post.epsilon),
+          was_rounded ? fmt::format(", rounded to {} significant digits", kCalibratedDigits) : std::string(),
+          c.scenario_file.empty() ? std::string("the built-in paper scenario") : c.scenario_file)) +
+      lines;
   if (own_network) {
     f.calibrated_toml += fmt::format("# The immune network, with the calibrated constants, is in {}.\n", kCalibratedNetworkFile);
     Network n = calibrated.network;

@@ -1,0 +1,283 @@
+// `stigmergy calibrate` through the real binary: its files and figures end to end; the determinism contracts
+// (--jobs 1 against 2, a SIGKILL then --resume, mpirun -np 2 against --jobs 1: the same bytes but for the CPU
+// seconds); common random numbers (a run of a calibration is `stigmergy run` with its setting, parameters and
+// replicate's seed, the same for every particle); early rejection counted; and every bad calibration file, with
+// exit status 2, exactly its lines and nothing written.
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "calibration_bad_files.hpp"
+#include "cli.hpp"
+#include "render/csv.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using stigmergy::testing::CliResult;
+using stigmergy::testing::read_file;
+using stigmergy::testing::write_file;
+
+// Two settings, three targets, short runs: about 250 runs. The rules' target comes first, and misses most: its
+// setting is simulated first, and the immune navigator's only for the particles it leaves within epsilon.
+constexpr const char* kSmall =
+    "name = \"small\"\nseed = 5\nreplicates = 2\nmax_minutes = 20\n"
+    "[abc]\npopulation = 8\ngenerations = 3\nquantile = 0.5\nmin_acceptance = 0.05\n"
+    "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.1 }\n"
+    "[[parameter]]\nkey = \"gripper.microswitch_tolerance_m\"\nrange = { from = 0.004, to = 0.015, scale = \"log\" }\n"
+    "[[target]]\nname = \"rules-clusters-20\"\nstatistic = \"clusters_at\"\n"
+    "setting = { controller = \"rules\", robots = 2 }\nminute = 20\nobserved = 20\nscale = 4\n"
+    "[[target]]\nname = \"immune-clusters-10\"\nstatistic = \"clusters_at\"\n"
+    "setting = { controller = \"immune\", robots = 2 }\nminute = 10\nobserved = 12\nscale = 3\n"
+    "[[target]]\nname = \"immune-median\"\nstatistic = \"median_minutes\"\n"
+    "setting = { controller = \"immune\", robots = 2 }\nobserved = 18\nscale = 3\n";
+
+// KEY=VALUE for --set, the value in 17 significant digits: read back, the same double.
+std::string fmt_double(double x, const std::string& key) { return fmt::format("{}={:.17g}", key, x); }
+
+const std::vector<std::string> kFiles{"particles.csv", "posterior.csv", "posterior_summary.csv", "targets.csv",
+                                      "calibrated.toml"};
+
+// generations.csv without its last column, the CPU seconds (a measurement, the one part that differs).
+std::string without_cpu(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+#ifdef STIGMERGY_MPIEXEC
+std::string mpirun(int ranks) {
+  std::string words = std::string("'") + STIGMERGY_MPIEXEC + "' --oversubscribe -np " + std::to_string(ranks);
+  if (::geteuid() == 0) words += " --allow-run-as-root";
+  return words;
+}
+#endif
+
+class CalibrateCli : public stigmergy::testing::CliTest {
+ protected:
+  fs::path file(const std::string& name, const std::string& text) {
+    const fs::path p = scratch_ / name;
+    write_file(p, text);
+    return p;
+  }
+  CliResult calibrate(const fs::path& f, const std::string& out, std::vector<std::string> extra = {},
+                      const std::string& prefix = "") {
+    std::vector<std::string> args{"calibrate", f.string(), "--out", (scratch_ / out).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return stigmergy::testing::run_cli(args, scratch_, prefix);
+  }
+  void expect_same_files(const std::string& a, const std::string& b) {
+    for (const std::string& name : kFiles)
+      EXPECT_EQ(read_file(scratch_ / a / name), read_file(scratch_ / b / name)) << name << " differs";
+    EXPECT_EQ(without_cpu(read_file(scratch_ / a / "generations.csv")),
+              without_cpu(read_file(scratch_ / b / "generations.csv")));
+  }
+};
+
+TEST_F(CalibrateCli, WritesItsFilesFiguresAndReport) {
+  const CliResult r = calibrate(file("small.toml", kSmall), "out", {"--jobs", "2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("calibrate: 3 generations (stopped by generations), the posterior is generation 2"),
+            std::string::npos)
+      << r.out;
+  const fs::path dir = scratch_ / "out";
+  for (const char* f : {"particles.csv", "generations.csv", "posterior.csv", "posterior_summary.csv", "targets.csv",
+                        "calibrated.toml", "marginals.png", "marginals.svg", "marginals.gp", "pairs.png", "pairs.svg",
+                        "pairs.gp", "progress.png", "progress.svg", "progress.gp", "report.html", ".journal.jsonl"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const stigmergy::Csv particles = stigmergy::read_csv((dir / "particles.csv").string());
+  EXPECT_EQ(particles.header,
+            (std::vector<std::string>{"generation", "particle", "weight", "distance", "robots.speed_mps",
+                                      "gripper.microswitch_tolerance_m", "rules-clusters-20", "immune-clusters-10",
+                                      "immune-median"}));
+  EXPECT_EQ(particles.rows.size(), 3u * 8u);
+  const stigmergy::Csv generations = stigmergy::read_csv((dir / "generations.csv").string());
+  EXPECT_EQ(generations.header, (std::vector<std::string>{"generation", "epsilon", "proposed", "accepted",
+                                                          "acceptance_rate", "ess", "complete", "runs", "runs_saved",
+                                                          "cpu_s"}));
+  ASSERT_EQ(generations.rows.size(), 3u);
+  EXPECT_EQ(generations.rows[0][1], "inf");
+  // Generation 0 accepts its 8 proposals, each with 2 settings x 2 replicates; later ones reject some early.
+  EXPECT_EQ(generations.rows[0][7], "32");
+  EXPECT_EQ(generations.rows[0][8], "0");
+  long saved = 0;
+  for (std::size_t g = 0; g < generations.rows.size(); ++g) saved += std::stol(generations.rows[g][8]);
+  EXPECT_GT(saved, 0) << "no run saved by early rejection";
+  const stigmergy::Csv posterior = stigmergy::read_csv((dir / "posterior.csv").string());
+  EXPECT_EQ(posterior.rows.size(), 8u);
+  // calibrated.toml is a scenario file: `run` reads it, and it has the calibrated speed.
+  const stigmergy::Csv summary = stigmergy::read_csv((dir / "posterior_summary.csv").string());
+  const std::string speed = summary.rows.at(0).at(summary.column("calibrated"));
+  EXPECT_NE(read_file(dir / "calibrated.toml").find("speed_mps = " + speed + "  # calibrated"), std::string::npos);
+  const CliResult run = stigmergy::testing::run_cli(
+      {"run", "--scenario", (dir / "calibrated.toml").string(), "--max-minutes", "1", "--out", (scratch_ / "run").string(),
+       "--no-figures"},
+      scratch_);
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(read_file(scratch_ / "run" / "run.json").find("\"speed_mps\": " + speed), std::string::npos);
+  // plot redraws it.
+  fs::remove(dir / "pairs.png");
+  ASSERT_EQ(stigmergy::testing::run_cli({"plot", dir.string()}, scratch_).status, 0);
+  EXPECT_TRUE(fs::exists(dir / "pairs.png"));
+}
+
+TEST_F(CalibrateCli, TheSameFilesForOneAndTwoWorkers) {
+  const fs::path f = file("small.toml", kSmall);
+  ASSERT_EQ(calibrate(f, "one", {"--jobs", "1", "--no-figures"}).status, 0);
+  ASSERT_EQ(calibrate(f, "two", {"--jobs", "2", "--no-figures"}).status, 0);
+  expect_same_files("one", "two");
+}
+
+TEST_F(CalibrateCli, KilledPartWayAndResumedGivesTheSameFiles) {
+  const fs::path f = file("small.toml", kSmall);
+  ASSERT_EQ(calibrate(f, "whole", {"--jobs", "2", "--no-figures"}).status, 0);
+  const int total = stigmergy::testing::count_lines(scratch_ / "whole" / ".journal.jsonl") - 1;
+  const std::vector<std::string> args{"calibrate", f.string(), "--out", (scratch_ / "cut").string(), "--no-figures",
+                                      "--jobs", "2", "--resume"};
+  const fs::path journal = scratch_ / "cut" / ".journal.jsonl";
+  // Killed in generation 1 (past generation 0's 32 runs), then again later, each time at once by SIGKILL.
+  for (int lines : {1 + 40, 1 + 70}) {
+    const int pid = stigmergy::testing::spawn(args, scratch_ / "o.txt", scratch_ / "e.txt");
+    ASSERT_TRUE(stigmergy::testing::wait_for_lines(journal, lines, pid)) << "it ended before it could be killed";
+    ::kill(pid, SIGKILL);
+    EXPECT_EQ(stigmergy::testing::wait_for(pid), 128 + SIGKILL);
+    EXPECT_FALSE(fs::exists(scratch_ / "cut" / "particles.csv"));
+  }
+  const int kept = stigmergy::testing::count_lines(journal) - 1;
+  EXPECT_LT(kept, total);
+  const CliResult resumed = stigmergy::testing::run_cli(args, scratch_);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming: " + std::to_string(kept) + " runs found"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.out.find(std::to_string(total) + " runs (" + std::to_string(kept) + " resumed"), std::string::npos)
+      << resumed.out;
+  expect_same_files("whole", "cut");
+  EXPECT_EQ(stigmergy::testing::count_lines(journal), 1 + total);  // each run journalled once
+  // Resumed again with one more generation, the finished calibration goes on from its journal.
+  ASSERT_EQ(stigmergy::testing::run_cli({"calibrate", f.string(), "--out", (scratch_ / "cut").string(), "--no-figures",
+                                         "--generations", "4", "--resume"},
+                                        scratch_)
+                .status,
+            0);
+  EXPECT_EQ(stigmergy::read_csv((scratch_ / "cut" / "generations.csv").string()).rows.size(), 4u);
+  EXPECT_GT(stigmergy::testing::count_lines(journal), 1 + total);
+}
+
+TEST_F(CalibrateCli, UnderMpiTheFilesOfOneWorker) {
+#ifndef STIGMERGY_MPIEXEC
+  GTEST_SKIP() << "stigmergy was built without MPI (no libopenmpi-dev, or STIGMERGY_MPI=OFF)";
+#else
+  const fs::path f = file("small.toml", kSmall);
+  ASSERT_EQ(calibrate(f, "one", {"--jobs", "1", "--no-figures"}).status, 0);
+  const CliResult r = calibrate(f, "mpi", {"--jobs", "1", "--no-figures"}, mpirun(2));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("on 2 MPI ranks (2 workers; runs per rank "), std::string::npos) << r.out;
+  expect_same_files("one", "mpi");
+#endif
+}
+
+// Common random numbers: a run of the calibration is `stigmergy run` with its setting and parameters as --set and
+// its replicate's seed, and replicate r has the same seed in every particle and setting.
+TEST_F(CalibrateCli, ARunOfACalibrationIsStigmergyRunWithItsReplicatesSeed) {
+  ASSERT_EQ(calibrate(file("small.toml", kSmall), "out", {"--jobs", "2", "--no-figures"}).status, 0);
+  std::istringstream journal(read_file(scratch_ / "out" / ".journal.jsonl"));
+  std::string line;
+  std::getline(journal, line);  // the header
+  std::map<int, std::set<std::uint64_t>> seeds;
+  int checked = 0;
+  while (std::getline(journal, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    seeds[j.at("replicate").get<int>()].insert(j.at("seed").get<std::uint64_t>());
+    if (checked >= 2 || j.at("setting").get<int>() != checked) continue;  // one run of each setting
+    const std::vector<double> theta = j.at("theta").get<std::vector<double>>();
+    const fs::path out = scratch_ / ("run" + std::to_string(checked));
+    const CliResult r = stigmergy::testing::run_cli(
+        {"run", "--set", checked == 0 ? "controller=rules" : "controller=immune", "--set", "robots.count=2", "--set",
+         fmt_double(theta[0], "robots.speed_mps"), "--set", fmt_double(theta[1], "gripper.microswitch_tolerance_m"),
+         "--seed", std::to_string(j.at("seed").get<std::uint64_t>()), "--max-minutes", "20", "--out", out.string(),
+         "--no-figures"},
+        scratch_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const stigmergy::Csv minutes = stigmergy::read_csv((out / "minutes.csv").string());
+    const int minute = checked == 0 ? 20 : 10;
+    const std::size_t row = std::min<std::size_t>(static_cast<std::size_t>(minute), minutes.rows.size() - 1);
+    EXPECT_EQ(minutes.rows.at(row)[1], std::to_string(j.at("clusters_at")[0].get<int>()));
+    EXPECT_EQ(static_cast<int>(minutes.rows.size()) - 1, j.at("minutes_recorded").get<int>());
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+  ASSERT_EQ(seeds.size(), 2u);
+  for (const auto& [replicate, set] : seeds) EXPECT_EQ(set.size(), 1u) << "replicate " << replicate;
+}
+
+// Every bad file of the parser's table, through the binary: exit 2, exactly its lines, nothing written.
+TEST_F(CalibrateCli, EveryBadFileIsExit2WithItsLinesAndWritesNothing) {
+  int rows = 0;
+  for (const stigmergy::testing::BadFile& row : stigmergy::testing::bad_calibration_files()) {
+    SCOPED_TRACE(row.name);
+    write_file(scratch_ / "c.toml", row.text);
+    const CliResult r = stigmergy::testing::run_cli({"calibrate", "c.toml", "--out", "res"}, scratch_,
+                                                    "cd '" + scratch_.string() + "' &&");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    std::string expected;
+    for (const std::string& l : row.lines) expected += "stigmergy: error: " + l + "\n";
+    EXPECT_EQ(r.err, expected);
+    EXPECT_FALSE(fs::exists(scratch_ / "res")) << "bad input wrote its output directory";
+    ++rows;
+  }
+  EXPECT_GE(rows, 15);
+}
+
+TEST_F(CalibrateCli, BadOptionsAndJournalsAreExit2AndChangeNothing) {
+  const fs::path f = file("small.toml", kSmall);
+  struct Case {
+    std::vector<std::string> extra;
+    std::string line;
+  };
+  const std::vector<Case> cases{
+      {{"--population", "0"}, "--population = 0: must be in [2, 100000] (the kernel needs a population's covariance)"},
+      {{"--generations", "0"}, "--generations = 0: must be in [1, 1000]"},
+      {{"--jobs", "0"}, "--jobs = 0: must be in [1, 1024]"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> extra = c.extra;
+    extra.push_back("--no-figures");
+    const CliResult r = calibrate(f, "res", extra);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, "stigmergy: error: " + c.line + "\n");
+    EXPECT_FALSE(fs::exists(scratch_ / "res"));
+  }
+  // A journal of another calibration (another population), and one whose line was changed.
+  ASSERT_EQ(calibrate(f, "done", {"--no-figures", "--generations", "1"}).status, 0);
+  const std::string journal = (scratch_ / "done" / ".journal.jsonl").string();
+  const std::string before = read_file(journal);
+  const CliResult other = calibrate(f, "done", {"--no-figures", "--resume", "--population", "9"});
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("--resume = " + journal + ": was made with another calibration"), std::string::npos)
+      << other.err;
+  std::string damaged = before;
+  const std::size_t replicate = damaged.find("\"replicate\":", damaged.find('\n')) + 12;
+  damaged[replicate] = '7';
+  write_file(journal, damaged);
+  const std::string particles = read_file(scratch_ / "done" / "particles.csv");
+  const CliResult bad = calibrate(f, "done", {"--no-figures", "--resume"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "stigmergy: error: " + journal +
+                         ": line 2 holds a run this calibration cannot have made (replicate 7); "
+                         "delete the file or run without --resume\n");
+  EXPECT_EQ(read_file(journal), damaged);
+  EXPECT_EQ(read_file(scratch_ / "done" / "particles.csv"), particles);
+}
+
+}  // namespace

@@ -1,0 +1,85 @@
+// Parameter recovery on the simulator itself (issue 25): the simulator makes the targets at a known setting (its
+// own runs, with seeds apart from the calibration's), the calibration is run on them, and the true value lies in
+// the posterior's 90% interval for the parameter the targets identify, while a parameter they cannot see (the
+// immune network's alpha, which Rules 1-5 never read) keeps its prior's spread. Small: 30 simulated minutes.
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "experiment/sweep_runner.hpp"
+#include "render/csv.hpp"
+#include "stigmergy/calibration.hpp"
+#include "stigmergy/statistics.hpp"
+#include "test_world.hpp"
+
+namespace stigmergy {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kTrueSpeed = 0.07;
+constexpr int kDataRuns = 8;
+
+TEST(CalibrationRecovery, TheTrueSpeedLiesInThePosteriorsNinetyPercentInterval) {
+  // The data: Rules 1-5, two robots, at 0.07 m/s; the median curve at 10 and 30 minutes and its largest cluster.
+  Scenario truth = paper_scenario();
+  truth.controller = "rules";
+  truth.robots.count = 2;
+  truth.robots.speed_mps = kTrueSpeed;
+  truth.measure.max_minutes = 30;
+  std::vector<double> clusters_10, clusters_30, largest_30;
+  for (int r = 0; r < kDataRuns; ++r) {
+    SweepRun run;
+    ASSERT_TRUE(execute_run(truth, mix_seed(991, 17, static_cast<std::uint64_t>(r)), 0, r, false, {}, run));
+    auto at = [&](const std::vector<int>& v, int m) { return v[std::min<std::size_t>(m, v.size() - 1)]; };
+    clusters_10.push_back(at(run.clusters, 10));
+    clusters_30.push_back(at(run.clusters, 30));
+    largest_30.push_back(at(run.largest, 30));
+  }
+  const std::string text = fmt::format(
+      "name = \"recovery\"\nseed = 2\nreplicates = 3\nmax_minutes = 30\n"
+      "[abc]\npopulation = 16\ngenerations = 3\nquantile = 0.5\nmin_acceptance = 0.05\n"
+      "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = {{ from = 0.03, to = 0.11 }}\n"
+      "[[parameter]]\nkey = \"network.alpha\"\nrange = {{ from = 1.0, to = 3.0 }}\n"
+      "[[target]]\nname = \"clusters-10\"\nstatistic = \"clusters_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
+      "minute = 10\nobserved = {}\nscale = 2\n"
+      "[[target]]\nname = \"clusters-30\"\nstatistic = \"clusters_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
+      "minute = 30\nobserved = {}\nscale = 2\n"
+      "[[target]]\nname = \"largest-30\"\nstatistic = \"largest_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
+      "minute = 30\nobserved = {}\nscale = 3\n",
+      percentile(clusters_10, 0.5), percentile(clusters_30, 0.5), percentile(largest_30, 0.5));
+  const fs::path out = fs::temp_directory_path() / fmt::format("stigmergy-recovery-{}", ::getpid());
+  fs::remove_all(out);
+  CalibrateOptions o;
+  o.calibration = parse_calibration(text, "recovery.toml");
+  o.jobs = 2;
+  o.out_dir = out.string();
+  o.check_invariants = false;
+  const CalibrateOutcome outcome = calibrate(o);
+  ASSERT_TRUE(outcome.complete);
+  EXPECT_EQ(outcome.posterior, 2);
+  const Csv summary = read_csv((out / "posterior_summary.csv").string());
+  SCOPED_TRACE(read_whole_file((out / "posterior_summary.csv").string()));
+  const int q05 = summary.column("q05"), q95 = summary.column("q95"), sd = summary.column("sd");
+  // A uniform prior's standard deviation: its width over sqrt(12).
+  const double speed_prior_sd = (0.11 - 0.03) / std::sqrt(12.0), alpha_prior_sd = (3.0 - 1.0) / std::sqrt(12.0);
+  // The speed: identified (its posterior well narrower than its prior), the truth inside the 90% interval.
+  EXPECT_LE(summary.number(0, q05), kTrueSpeed) << text;
+  EXPECT_GE(summary.number(0, q95), kTrueSpeed) << text;
+  EXPECT_LT(summary.number(0, sd), 0.75 * speed_prior_sd);
+  // alpha: the rules never read it, so with common random numbers it changes no bit of any run; its posterior is
+  // its prior.
+  EXPECT_GT(summary.number(1, sd), 0.75 * alpha_prior_sd);
+  // calibrated.toml reads back with both values; alpha through the network file written beside it.
+  const Scenario calibrated = load_scenario((out / "calibrated.toml").string());
+  const int value = summary.column("calibrated");
+  EXPECT_EQ(calibrated.robots.speed_mps, summary.number(0, value));
+  EXPECT_EQ(calibrated.network.alpha, summary.number(1, value));
+  EXPECT_TRUE(fs::exists(out / "calibrated-network.toml"));
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace stigmergy
