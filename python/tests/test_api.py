@@ -8,8 +8,8 @@ import stigmergy
 from stigmergy import _stigmergy
 
 STUB = pathlib.Path(stigmergy.__file__).with_name("_stigmergy.pyi")
-# The pure-Python part of the package (sweep) is annotated in its own source, its own stub.
-PYTHON_SOURCES = [pathlib.Path(stigmergy.__file__).with_name("_sweep.py")]
+# The pure-Python part of the package (sweep, calibrate) is annotated in its own source, its own stub.
+PYTHON_SOURCES = [pathlib.Path(stigmergy.__file__).with_name(name) for name in ("_sweep.py", "_calibrate.py")]
 PROTOCOLS = {"RobotController", "BatchController"}  # typing-only: the stubs' names for the controller shapes
 
 
