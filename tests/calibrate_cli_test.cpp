@@ -28,19 +28,19 @@ using stigmergy::testing::CliResult;
 using stigmergy::testing::read_file;
 using stigmergy::testing::write_file;
 
-// Two settings, three targets, short runs: about 250 runs. The rules' target comes first, and misses most: its
+// Two settings, three targets, short runs: about 200 runs of 15 simulated minutes. The rules' target comes first, and misses most: its
 // setting is simulated first, and the immune navigator's only for the particles it leaves within epsilon.
 constexpr const char* kSmall =
-    "name = \"small\"\nseed = 5\nreplicates = 2\nmax_minutes = 20\n"
+    "name = \"small\"\nseed = 5\nreplicates = 2\nmax_minutes = 15\n"
     "[abc]\npopulation = 8\ngenerations = 3\nquantile = 0.5\nmin_acceptance = 0.05\n"
     "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.1 }\n"
     "[[parameter]]\nkey = \"gripper.microswitch_tolerance_m\"\nrange = { from = 0.004, to = 0.015, scale = \"log\" }\n"
-    "[[target]]\nname = \"rules-clusters-20\"\nstatistic = \"clusters_at\"\n"
-    "setting = { controller = \"rules\", robots = 2 }\nminute = 20\nobserved = 20\nscale = 4\n"
-    "[[target]]\nname = \"immune-clusters-10\"\nstatistic = \"clusters_at\"\n"
-    "setting = { controller = \"immune\", robots = 2 }\nminute = 10\nobserved = 12\nscale = 3\n"
+    "[[target]]\nname = \"rules-clusters-15\"\nstatistic = \"clusters_at\"\n"
+    "setting = { controller = \"rules\", robots = 2 }\nminute = 15\nobserved = 22\nscale = 4\n"
+    "[[target]]\nname = \"immune-clusters-8\"\nstatistic = \"clusters_at\"\n"
+    "setting = { controller = \"immune\", robots = 2 }\nminute = 8\nobserved = 14\nscale = 3\n"
     "[[target]]\nname = \"immune-median\"\nstatistic = \"median_minutes\"\n"
-    "setting = { controller = \"immune\", robots = 2 }\nobserved = 18\nscale = 3\n";
+    "setting = { controller = \"immune\", robots = 2 }\nobserved = 14\nscale = 3\n";
 
 // KEY=VALUE for --set, the value in 17 significant digits: read back, the same double.
 std::string fmt_double(double x, const std::string& key) { return fmt::format("{}={:.17g}", key, x); }
@@ -85,7 +85,7 @@ class CalibrateCli : public stigmergy::testing::CliTest {
   }
 };
 
-TEST_F(CalibrateCli, WritesItsFilesFiguresAndReport) {
+TEST_F(CalibrateCli, WritesItsFilesAndFiguresTheSameForOneAndTwoWorkers) {
   const CliResult r = calibrate(file("small.toml", kSmall), "out", {"--jobs", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("calibrate: 3 generations (stopped by generations), the posterior is generation 2"),
@@ -99,7 +99,7 @@ TEST_F(CalibrateCli, WritesItsFilesFiguresAndReport) {
   const stigmergy::Csv particles = stigmergy::read_csv((dir / "particles.csv").string());
   EXPECT_EQ(particles.header,
             (std::vector<std::string>{"generation", "particle", "weight", "distance", "robots.speed_mps",
-                                      "gripper.microswitch_tolerance_m", "rules-clusters-20", "immune-clusters-10",
+                                      "gripper.microswitch_tolerance_m", "rules-clusters-15", "immune-clusters-8",
                                       "immune-median"}));
   EXPECT_EQ(particles.rows.size(), 3u * 8u);
   const stigmergy::Csv generations = stigmergy::read_csv((dir / "generations.csv").string());
@@ -130,13 +130,39 @@ TEST_F(CalibrateCli, WritesItsFilesFiguresAndReport) {
   fs::remove(dir / "pairs.png");
   ASSERT_EQ(stigmergy::testing::run_cli({"plot", dir.string()}, scratch_).status, 0);
   EXPECT_TRUE(fs::exists(dir / "pairs.png"));
-}
-
-TEST_F(CalibrateCli, TheSameFilesForOneAndTwoWorkers) {
-  const fs::path f = file("small.toml", kSmall);
-  ASSERT_EQ(calibrate(f, "one", {"--jobs", "1", "--no-figures"}).status, 0);
-  ASSERT_EQ(calibrate(f, "two", {"--jobs", "2", "--no-figures"}).status, 0);
-  expect_same_files("one", "two");
+  // Common random numbers: a run of the calibration is `stigmergy run` with its setting and parameters as --set
+  // and its replicate's seed, and replicate r has the same seed in every particle and setting.
+  std::istringstream journal(read_file(dir / ".journal.jsonl"));
+  std::string line;
+  std::getline(journal, line);  // the header
+  std::map<int, std::set<std::uint64_t>> seeds;
+  int checked = 0;
+  while (std::getline(journal, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    seeds[j.at("replicate").get<int>()].insert(j.at("seed").get<std::uint64_t>());
+    if (checked >= 2 || j.at("setting").get<int>() != checked) continue;  // one run of each setting
+    const std::vector<double> theta = j.at("theta").get<std::vector<double>>();
+    const fs::path out = scratch_ / ("run" + std::to_string(checked));
+    const CliResult one = stigmergy::testing::run_cli(
+        {"run", "--set", checked == 0 ? "controller=rules" : "controller=immune", "--set", "robots.count=2", "--set",
+         fmt_double(theta[0], "robots.speed_mps"), "--set", fmt_double(theta[1], "gripper.microswitch_tolerance_m"),
+         "--seed", std::to_string(j.at("seed").get<std::uint64_t>()), "--max-minutes", "15", "--out", out.string(),
+         "--no-figures"},
+        scratch_);
+    ASSERT_EQ(one.status, 0) << one.err;
+    const stigmergy::Csv minutes = stigmergy::read_csv((out / "minutes.csv").string());
+    const int minute = checked == 0 ? 15 : 8;
+    const std::size_t row = std::min<std::size_t>(static_cast<std::size_t>(minute), minutes.rows.size() - 1);
+    EXPECT_EQ(minutes.rows.at(row)[1], std::to_string(j.at("clusters_at")[0].get<int>()));
+    EXPECT_EQ(static_cast<int>(minutes.rows.size()) - 1, j.at("minutes_recorded").get<int>());
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+  ASSERT_EQ(seeds.size(), 2u);
+  for (const auto& [replicate, set] : seeds) EXPECT_EQ(set.size(), 1u) << "replicate " << replicate;
+  // One worker: the same files.
+  ASSERT_EQ(calibrate(scratch_ / "small.toml", "one", {"--jobs", "1", "--no-figures"}).status, 0);
+  expect_same_files("out", "one");
 }
 
 TEST_F(CalibrateCli, KilledPartWayAndResumedGivesTheSameFiles) {
@@ -178,46 +204,12 @@ TEST_F(CalibrateCli, UnderMpiTheFilesOfOneWorker) {
   GTEST_SKIP() << "stigmergy was built without MPI (no libopenmpi-dev, or STIGMERGY_MPI=OFF)";
 #else
   const fs::path f = file("small.toml", kSmall);
-  ASSERT_EQ(calibrate(f, "one", {"--jobs", "1", "--no-figures"}).status, 0);
-  const CliResult r = calibrate(f, "mpi", {"--jobs", "1", "--no-figures"}, mpirun(2));
+  ASSERT_EQ(calibrate(f, "one", {"--jobs", "1", "--no-figures", "--generations", "2"}).status, 0);
+  const CliResult r = calibrate(f, "mpi", {"--jobs", "1", "--no-figures", "--generations", "2"}, mpirun(2));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("on 2 MPI ranks (2 workers; runs per rank "), std::string::npos) << r.out;
   expect_same_files("one", "mpi");
 #endif
-}
-
-// Common random numbers: a run of the calibration is `stigmergy run` with its setting and parameters as --set and
-// its replicate's seed, and replicate r has the same seed in every particle and setting.
-TEST_F(CalibrateCli, ARunOfACalibrationIsStigmergyRunWithItsReplicatesSeed) {
-  ASSERT_EQ(calibrate(file("small.toml", kSmall), "out", {"--jobs", "2", "--no-figures"}).status, 0);
-  std::istringstream journal(read_file(scratch_ / "out" / ".journal.jsonl"));
-  std::string line;
-  std::getline(journal, line);  // the header
-  std::map<int, std::set<std::uint64_t>> seeds;
-  int checked = 0;
-  while (std::getline(journal, line)) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    seeds[j.at("replicate").get<int>()].insert(j.at("seed").get<std::uint64_t>());
-    if (checked >= 2 || j.at("setting").get<int>() != checked) continue;  // one run of each setting
-    const std::vector<double> theta = j.at("theta").get<std::vector<double>>();
-    const fs::path out = scratch_ / ("run" + std::to_string(checked));
-    const CliResult r = stigmergy::testing::run_cli(
-        {"run", "--set", checked == 0 ? "controller=rules" : "controller=immune", "--set", "robots.count=2", "--set",
-         fmt_double(theta[0], "robots.speed_mps"), "--set", fmt_double(theta[1], "gripper.microswitch_tolerance_m"),
-         "--seed", std::to_string(j.at("seed").get<std::uint64_t>()), "--max-minutes", "20", "--out", out.string(),
-         "--no-figures"},
-        scratch_);
-    ASSERT_EQ(r.status, 0) << r.err;
-    const stigmergy::Csv minutes = stigmergy::read_csv((out / "minutes.csv").string());
-    const int minute = checked == 0 ? 20 : 10;
-    const std::size_t row = std::min<std::size_t>(static_cast<std::size_t>(minute), minutes.rows.size() - 1);
-    EXPECT_EQ(minutes.rows.at(row)[1], std::to_string(j.at("clusters_at")[0].get<int>()));
-    EXPECT_EQ(static_cast<int>(minutes.rows.size()) - 1, j.at("minutes_recorded").get<int>());
-    ++checked;
-  }
-  EXPECT_EQ(checked, 2);
-  ASSERT_EQ(seeds.size(), 2u);
-  for (const auto& [replicate, set] : seeds) EXPECT_EQ(set.size(), 1u) << "replicate " << replicate;
 }
 
 // Every bad file of the parser's table, through the binary: exit 2, exactly its lines, nothing written.

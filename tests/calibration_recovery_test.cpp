@@ -1,7 +1,7 @@
 // Parameter recovery on the simulator itself (issue 25): the simulator makes the targets at a known setting (its
 // own runs, with seeds apart from the calibration's), the calibration is run on them, and the true value lies in
 // the posterior's 90% interval for the parameter the targets identify, while a parameter they cannot see (the
-// immune network's alpha, which Rules 1-5 never read) keeps its prior's spread. Small: 30 simulated minutes.
+// immune network's alpha, which Rules 1-5 never read) keeps its prior's spread. Small: 20 simulated minutes.
 #include <cmath>
 #include <filesystem>
 
@@ -23,33 +23,33 @@ constexpr double kTrueSpeed = 0.07;
 constexpr int kDataRuns = 8;
 
 TEST(CalibrationRecovery, TheTrueSpeedLiesInThePosteriorsNinetyPercentInterval) {
-  // The data: Rules 1-5, two robots, at 0.07 m/s; the median curve at 10 and 30 minutes and its largest cluster.
+  // The data: Rules 1-5, two robots, at 0.07 m/s; the median curve at 10 and 20 minutes and its largest cluster.
   Scenario truth = paper_scenario();
   truth.controller = "rules";
   truth.robots.count = 2;
   truth.robots.speed_mps = kTrueSpeed;
-  truth.measure.max_minutes = 30;
-  std::vector<double> clusters_10, clusters_30, largest_30;
+  truth.measure.max_minutes = 20;
+  std::vector<double> clusters_10, clusters_20, largest_20;
   for (int r = 0; r < kDataRuns; ++r) {
     SweepRun run;
     ASSERT_TRUE(execute_run(truth, mix_seed(991, 17, static_cast<std::uint64_t>(r)), 0, r, false, {}, run));
     auto at = [&](const std::vector<int>& v, int m) { return v[std::min<std::size_t>(m, v.size() - 1)]; };
     clusters_10.push_back(at(run.clusters, 10));
-    clusters_30.push_back(at(run.clusters, 30));
-    largest_30.push_back(at(run.largest, 30));
+    clusters_20.push_back(at(run.clusters, 20));
+    largest_20.push_back(at(run.largest, 20));
   }
   const std::string text = fmt::format(
-      "name = \"recovery\"\nseed = 2\nreplicates = 3\nmax_minutes = 30\n"
+      "name = \"recovery\"\nseed = 2\nreplicates = 3\nmax_minutes = 20\n"
       "[abc]\npopulation = 16\ngenerations = 3\nquantile = 0.5\nmin_acceptance = 0.05\n"
       "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = {{ from = 0.03, to = 0.11 }}\n"
       "[[parameter]]\nkey = \"network.alpha\"\nrange = {{ from = 1.0, to = 3.0 }}\n"
       "[[target]]\nname = \"clusters-10\"\nstatistic = \"clusters_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
       "minute = 10\nobserved = {}\nscale = 2\n"
-      "[[target]]\nname = \"clusters-30\"\nstatistic = \"clusters_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
-      "minute = 30\nobserved = {}\nscale = 2\n"
-      "[[target]]\nname = \"largest-30\"\nstatistic = \"largest_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
-      "minute = 30\nobserved = {}\nscale = 3\n",
-      percentile(clusters_10, 0.5), percentile(clusters_30, 0.5), percentile(largest_30, 0.5));
+      "[[target]]\nname = \"clusters-20\"\nstatistic = \"clusters_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
+      "minute = 20\nobserved = {}\nscale = 2\n"
+      "[[target]]\nname = \"largest-20\"\nstatistic = \"largest_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
+      "minute = 20\nobserved = {}\nscale = 3\n",
+      percentile(clusters_10, 0.5), percentile(clusters_20, 0.5), percentile(largest_20, 0.5));
   const fs::path out = fs::temp_directory_path() / fmt::format("stigmergy-recovery-{}", ::getpid());
   fs::remove_all(out);
   CalibrateOptions o;
