@@ -202,7 +202,7 @@ if(STIGMERGY_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/network    ${CMAKE_SOURCE_DIR}/fuzz/regressions/network)
   add_test(NAME FuzzReplay.experiment COMMAND fuzz_replay_experiment ${CMAKE_SOURCE_DIR}/data/experiments
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/experiment ${CMAKE_SOURCE_DIR}/fuzz/regressions/experiment)
-  add_test(NAME FuzzReplay.calibration COMMAND fuzz_replay_calibration
+  add_test(NAME FuzzReplay.calibration COMMAND fuzz_replay_calibration ${CMAKE_SOURCE_DIR}/data/calibrations
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/calibration ${CMAKE_SOURCE_DIR}/fuzz/regressions/calibration)
   # portable_exp's table (src/control/exp_table.inc) is what its generator computes from the mathematics.
   if(DEFINED Python_EXECUTABLE)

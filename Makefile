@@ -3,7 +3,7 @@ PRESET ?= release
 JOBS   ?= 2
 BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,$(if $(filter debug,$(PRESET)),build-debug,$(if $(filter tsan,$(PRESET)),build-tsan,build)))
 
-.PHONY: deps configure build app test run study bench sanitize tsan fuzz clean
+.PHONY: deps configure build app test run study calibrate bench sanitize tsan fuzz clean
 
 deps:
 	@scripts/install-deps.sh
@@ -34,6 +34,11 @@ study: app
 	@for s in $(STUDIES); do \
 	  ./$(BUILD_DIR)/stigmergy sweep data/experiments/$$s.toml --jobs $(JOBS) --out results/study-$$s --resume || exit $$?; \
 	done
+
+# The paper calibration of docs/calibration.md: ABC-SMC over the reconstruction's unknowns against the paper's whole
+# pattern (data/calibrations/paper.toml), into results/calibration-paper; --resume continues it after a stop.
+calibrate: app
+	./$(BUILD_DIR)/stigmergy calibrate data/calibrations/paper.toml --jobs $(JOBS) --out results/calibration-paper --resume
 
 bench: build
 	./$(BUILD_DIR)/stigmergy_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -16,7 +16,7 @@ for target in scenario network experiment calibration; do
     scenario) cp data/scenarios/*.toml "$corpus"/ ;;
     network) cp data/networks/*.toml "$corpus"/ ;;
     experiment) cp data/experiments/*.toml "$corpus"/ ;;
-    calibration) ;;  # fuzz/corpus/calibration/ holds the seeds
+    calibration) cp data/calibrations/*.toml "$corpus"/ ;;
   esac
   cp fuzz/corpus/$target/* "$corpus"/
   find fuzz/regressions/$target -type f ! -name .gitkeep -exec cp {} "$corpus"/ \;

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -45,6 +46,45 @@ constexpr const char* kSmall =
 // KEY=VALUE for --set, the value in 17 significant digits: read back, the same double.
 std::string fmt_double(double x, const std::string& key) { return fmt::format("{}={:.17g}", key, x); }
 
+// One median target well inside the cap: from generation 1 on, the runs stop where no median within epsilon can
+// lie (20 + 5 sqrt(epsilon) minutes, setting_horizon), far before the cap of 60.
+constexpr const char* kHorizon =
+    "name = \"horizon\"\nseed = 3\nreplicates = 2\nmax_minutes = 60\n[abc]\npopulation = 6\ngenerations = 2\n"
+    "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.1 }\n"
+    "[[target]]\nname = \"immune-median\"\nstatistic = \"median_minutes\"\n"
+    "setting = { controller = \"immune\", robots = 2 }\nobserved = 20\nscale = 5\n";
+
+// The journal's runs without their timing, sorted: the same runs, with the same records, whatever the order they
+// finished in.
+std::vector<std::string> journalled_runs(const fs::path& journal) {
+  std::istringstream in(read_file(journal));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> runs;
+  while (std::getline(in, line)) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    j.erase("wall_s");
+    j.erase("cpu_s");
+    runs.push_back(j.dump());
+  }
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
+// The runs of generation 1 that were stopped before the cap, reaching no single cluster.
+int stopped_at_the_horizon(const fs::path& journal) {
+  std::istringstream in(read_file(journal));
+  std::string line;
+  std::getline(in, line);
+  int stopped = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.at("generation") == 1 && j.at("minutes_to_single_cluster").is_null() && j.at("minutes_recorded") < 60)
+      ++stopped;
+  }
+  return stopped;
+}
+
 const std::vector<std::string> kFiles{"particles.csv", "posterior.csv", "posterior_summary.csv", "targets.csv",
                                       "calibrated.toml"};
 
@@ -80,6 +120,7 @@ class CalibrateCli : public stigmergy::testing::CliTest {
   void expect_same_files(const std::string& a, const std::string& b) {
     for (const std::string& name : kFiles)
       EXPECT_EQ(read_file(scratch_ / a / name), read_file(scratch_ / b / name)) << name << " differs";
+    EXPECT_EQ(journalled_runs(scratch_ / a / ".journal.jsonl"), journalled_runs(scratch_ / b / ".journal.jsonl"));
     EXPECT_EQ(without_cpu(read_file(scratch_ / a / "generations.csv")),
               without_cpu(read_file(scratch_ / b / "generations.csv")));
   }
@@ -146,7 +187,10 @@ TEST_F(CalibrateCli, WritesItsFilesAndFiguresTheSameForOneAndTwoWorkers) {
     const CliResult one = stigmergy::testing::run_cli(
         {"run", "--set", checked == 0 ? "controller=rules" : "controller=immune", "--set", "robots.count=2", "--set",
          fmt_double(theta[0], "robots.speed_mps"), "--set", fmt_double(theta[1], "gripper.microswitch_tolerance_m"),
-         "--seed", std::to_string(j.at("seed").get<std::uint64_t>()), "--max-minutes", "15", "--out", out.string(),
+         "--seed", std::to_string(j.at("seed").get<std::uint64_t>()), "--max-minutes",
+         // A run stopped where no median within epsilon could lie (setting_horizon) is the prefix of one to the cap.
+         j.at("minutes_to_single_cluster").is_null() ? std::to_string(j.at("minutes_recorded").get<int>()) : "15",
+         "--out", out.string(),
          "--no-figures"},
         scratch_);
     ASSERT_EQ(one.status, 0) << one.err;
@@ -163,6 +207,12 @@ TEST_F(CalibrateCli, WritesItsFilesAndFiguresTheSameForOneAndTwoWorkers) {
   // One worker: the same files.
   ASSERT_EQ(calibrate(scratch_ / "small.toml", "one", {"--jobs", "1", "--no-figures"}).status, 0);
   expect_same_files("out", "one");
+  // Runs stopped at the horizon, likewise.
+  const fs::path horizon = file("horizon.toml", kHorizon);
+  ASSERT_EQ(calibrate(horizon, "h1", {"--jobs", "1", "--no-figures"}).status, 0);
+  ASSERT_EQ(calibrate(horizon, "h2", {"--jobs", "2", "--no-figures"}).status, 0);
+  expect_same_files("h1", "h2");
+  EXPECT_GT(stopped_at_the_horizon(scratch_ / "h1" / ".journal.jsonl"), 0);
 }
 
 TEST_F(CalibrateCli, KilledPartWayAndResumedGivesTheSameFiles) {
@@ -209,6 +259,12 @@ TEST_F(CalibrateCli, UnderMpiTheFilesOfOneWorker) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("on 2 MPI ranks (2 workers; runs per rank "), std::string::npos) << r.out;
   expect_same_files("one", "mpi");
+  // A rank remakes a run with its horizon too.
+  const fs::path horizon = file("horizon.toml", kHorizon);
+  ASSERT_EQ(calibrate(horizon, "h1", {"--jobs", "1", "--no-figures"}).status, 0);
+  ASSERT_EQ(calibrate(horizon, "hmpi", {"--jobs", "1", "--no-figures"}, mpirun(2)).status, 0);
+  expect_same_files("h1", "hmpi");
+  EXPECT_GT(stopped_at_the_horizon(scratch_ / "hmpi" / ".journal.jsonl"), 0);
 #endif
 }
 

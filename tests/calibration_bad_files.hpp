@@ -89,7 +89,7 @@ inline const std::vector<BadFile>& bad_calibration_files() {
         "seed (line 5)"}},
       {"ParameterIsTheCap", with_line(5, "key = \"measure.max_minutes\"\n"),
        {"c.toml: parameter[1].key = \"measure.max_minutes\": the cap is the calibration's: set the top-level "
-        "max_minutes (line 5)"}},
+        "max_minutes (or a setting's measure.max_minutes) (line 5)"}},
       {"ParameterTwice", std::string(kGood) + "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.06 }\n",
        {"c.toml: parameter[2].key = \"robots.speed_mps\": is already a parameter (line 14)"}},
       {"ParameterAlsoFixedByASetting",
@@ -113,6 +113,17 @@ inline const std::vector<BadFile>& bad_calibration_files() {
        {"c.toml: target[1].minute = 6: median_minutes: only clusters_at and largest_at read a minute (line 13)"}},
       {"MinuteBeyondTheCap", with_line(9, "statistic = \"clusters_at\"\nminute = 31\n"),
        {"c.toml: target[1].minute = 31: must be a minute in [0, 30] (the cap, max_minutes) (line 10)"}},
+      {"MinuteBeyondTheSettingsCap",
+       with_lines(9, 10, "statistic = \"clusters_at\"\nminute = 21\n"
+                         "setting = { controller = \"immune\", robots = 2, measure.max_minutes = 20 }\n"),
+       {"c.toml: target[1].minute = 21: must be a minute in [0, 20] (the cap, max_minutes) (line 10)"}},
+      {"ObservedMedianBeyondTheSettingsCap",
+       with_line(10, "setting = { controller = \"immune\", robots = 2, measure.max_minutes = 12 }\n"),
+       {"c.toml: target[1].observed = 16: must be in (0, 12] minutes: a simulated median beyond the cap counts as the "
+        "cap (max_minutes) (line 11)"}},
+      {"SettingCapOutOfRange", with_line(10, "setting = { controller = \"immune\", measure.max_minutes = 0 }\n"),
+       {"c.toml: target[1].setting.measure.max_minutes = 0: must be at least 1 (the cap of the setting's runs) (line "
+        "10)"}},
       {"ClustersAtWithoutAMinute", with_line(9, "statistic = \"clusters_at\"\n"),
        {"c.toml: target[1].minute = missing: clusters_at needs the minute of the median curve it reads (line 7)"}},
       {"SettingValueOutOfRange", with_line(10, "setting = { controller = \"immune\", robots = 0 }\n"),

@@ -1,6 +1,8 @@
 // Calibration files (issue 25) against hand-worked cases: what a good file reads into (settings shared and in
 // order, `robots` for robots.count, an integer key rounded), and one row per bad file with exactly the lines
 // it gets, each naming the file, key, value, allowed range and line.
+#include <algorithm>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -109,6 +111,28 @@ TEST(CalibrationFile, EveryProblemBeyondTheTopLevelIsReportedAtOnce) {
                 "(line 6)",
                 "c.toml: target[2].statistic = \"nope\": one of median_minutes, ratio, clusters_at, largest_at, "
                 "share_completed (line 15)"}));
+}
+
+TEST(CalibrationFile, EveryShippedCalibrationFileLoads) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(STIGMERGY_DATA_DIR) + "/calibrations")) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Calibration c = load_calibration(entry.path().string());
+    // The paper's study (issue 25): at least six unknowns, the gripper's tolerances and the speed among them.
+    if (entry.path().filename() == "paper.toml") {
+      EXPECT_GE(c.parameters.size(), 6u);
+      for (const char* key : {"robots.speed_mps", "gripper.scoop_tolerance_m", "gripper.microswitch_tolerance_m"})
+        EXPECT_TRUE(std::any_of(c.parameters.begin(), c.parameters.end(),
+                                [&](const CalibrationParameter& p) { return p.key == key; }))
+            << key;
+    }
+    std::vector<double> middle;
+    for (const CalibrationParameter& p : c.parameters) middle.push_back(0.5 * (p.from + p.to));
+    for (std::size_t s = 0; s < c.settings.size(); ++s) (void)calibration_scenario(c, static_cast<int>(s), middle);
+    ++files;
+  }
+  EXPECT_GE(files, 1);
 }
 
 TEST(CalibrationFile, AtLeastFifteenBadFilesEachWithItsMessage) {

@@ -1,6 +1,8 @@
 // What a calibration's targets read of its runs, by hand: the Kaplan-Meier median (one beyond the cap counts as
 // the cap), the ratio of two, the median curve at a minute (a run that ended earlier holds its final record), the
 // share completed, the distance, and which targets a setting completes (early rejection's order).
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "experiment/calibration_runs.hpp"
@@ -74,6 +76,50 @@ TEST(CalibrationRuns, AllCensoredIsTheCapAndAllFinishedIsKaplanMeiersMedian) {
   runs[0].clear();
   for (int m : {30, 10, 20}) runs[0].push_back(compact_run(run(m, 100), setting_minutes(c, 0)));
   EXPECT_EQ(target_value(c, c.targets[0], runs), 20.0);
+}
+
+TEST(CalibrationRuns, ASettingsOwnCapIsItsMediansCap) {
+  const Calibration c = parse_calibration(
+      "max_minutes = 100\nreplicates = 3\n"
+      "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.03, to = 0.1 }\n"
+      "[[target]]\nname = \"median\"\nstatistic = \"median_minutes\"\n"
+      "setting = { controller = \"immune\", measure.max_minutes = 50 }\nobserved = 30\nscale = 10\n",
+      "c.toml");
+  ASSERT_EQ(c.settings.size(), 1u);
+  EXPECT_EQ(c.settings[0].max_minutes, 50);
+  EXPECT_EQ(calibration_scenario(c, 0, {0.05}).measure.max_minutes, 50);
+  EXPECT_EQ(setting_horizon(c, 0, std::numeric_limits<double>::infinity()), 50);
+  ParticleRuns runs(1);
+  for (int i = 0; i < 3; ++i) runs[0].push_back(compact_run(run(0, 50), setting_minutes(c, 0)));
+  EXPECT_EQ(target_value(c, c.targets[0], runs), 50.0);  // beyond its cap of 50: 50
+}
+
+TEST(CalibrationRuns, RunsStopWhereNoMedianWithinEpsilonCanLie) {
+  const Calibration c = two_settings();
+  // immune: its median target is 30 +- 10 and its curve is read at minutes 5 and 20.
+  EXPECT_EQ(setting_horizon(c, 0, std::numeric_limits<double>::infinity()), 100);
+  EXPECT_EQ(setting_horizon(c, 0, 1e6), 100);  // beyond the cap
+  EXPECT_EQ(setting_horizon(c, 0, 4.0), 50);   // 30 + 10 sqrt(4)
+  EXPECT_EQ(setting_horizon(c, 0, 0.01), 31);
+  EXPECT_EQ(setting_horizon(c, 0, 0.0), 30);
+  // rules: its share completed needs every run to the cap.
+  EXPECT_EQ(setting_horizon(c, 1, 0.0), 100);
+  // The runs stopped at the horizon give the same median when it lies within, "the cap" when it does not.
+  ParticleRuns full(2), cut(2);
+  for (int m : {10, 40, 0}) {
+    full[0].push_back(compact_run(run(m, 100), setting_minutes(c, 0)));
+    cut[0].push_back(compact_run(run(m > 0 && m <= 50 ? m : 0, 50), setting_minutes(c, 0)));
+  }
+  EXPECT_EQ(target_value(c, c.targets[0], cut), target_value(c, c.targets[0], full));
+  EXPECT_EQ(target_value(c, c.targets[2], cut), target_value(c, c.targets[2], full));
+  ParticleRuns slow(2), slow_cut(2);
+  for (int m : {60, 70, 0}) {
+    slow[0].push_back(compact_run(run(m, 100), setting_minutes(c, 0)));
+    slow_cut[0].push_back(compact_run(run(0, 50), setting_minutes(c, 0)));
+  }
+  EXPECT_EQ(target_value(c, c.targets[0], slow), 70.0);
+  EXPECT_EQ(target_value(c, c.targets[0], slow_cut), 100.0);
+  EXPECT_GT(target_distance(c.targets[0], 70.0), 4.0);  // rejected at epsilon 4 either way
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ TEST_F(ClusterScripts, SubmitShardsSubmitsTheArrayAndAMergeAfterIt) {
   EXPECT_EQ(shell("PATH=\"$PWD/bin:$PATH\" bash " + script("submit-shards.sh") + " 0 g.toml out"), 2);
 }
 
-TEST_F(ClusterScripts, SweepMpiRunsTheSweepUnderMpirun) {
+TEST_F(ClusterScripts, SweepMpiRunsTheSweepAndACalibrationUnderMpirun) {
 #ifndef STIGMERGY_MPIEXEC
   GTEST_SKIP() << "stigmergy was built without MPI";
 #else
@@ -104,6 +104,19 @@ TEST_F(ClusterScripts, SweepMpiRunsTheSweepUnderMpirun) {
       << read_file(scratch_ / "err.txt");
   EXPECT_NE(read_file(scratch_ / "out.txt").find("on 2 MPI ranks"), std::string::npos) << read_file(scratch_ / "out.txt");
   expect_same_files(scratch_ / "whole", scratch_ / "mpi");
+  // A calibration: the same script with --calibrate FILE.
+  write_file(scratch_ / "c.toml",
+             "replicates = 1\nmax_minutes = 5\n[abc]\npopulation = 3\ngenerations = 2\n"
+             "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.08 }\n"
+             "[[target]]\nname = \"c\"\nstatistic = \"clusters_at\"\nminute = 5\nsetting = { controller = \"rules\" }\n"
+             "observed = 30\nscale = 5\n");
+  ASSERT_EQ(shell("PATH=\"$(dirname '" STIGMERGY_MPIEXEC "'):$PATH\" SLURM_CPUS_PER_TASK=1 MPIRUN_OPTIONS='-np 2 "
+                  "--oversubscribe" + root + "' bash " + script("sweep-mpi.sbatch") + " --calibrate c.toml cal"),
+            0)
+      << read_file(scratch_ / "err.txt");
+  EXPECT_NE(read_file(scratch_ / "out.txt").find("calibrate: 2 generations"), std::string::npos)
+      << read_file(scratch_ / "out.txt");
+  EXPECT_TRUE(fs::exists(scratch_ / "cal" / "posterior.csv"));
 #endif
 }
 

@@ -48,6 +48,9 @@ struct CalibrationParameter {
 struct CalibrationSetting {
   std::vector<KeyOverride> values;  // in key order, `robots` written as robots.count
   std::string label;                // "controller = immune, robots.count = 2"
+  // Its runs' cap: the calibration's, or the setting's own measure.max_minutes (the immune navigator's runs need
+  // not go as long as the random walk's); a median beyond it counts as it.
+  int max_minutes = 0;
 };
 
 struct CalibrationTarget {

@@ -1,9 +1,11 @@
 #!/bin/bash
-# One sweep across the nodes of one Slurm job, as one MPI job: rank 0 hands the runs out one at a time, each
-# rank runs them on --jobs threads, and rank 0 alone writes the journal and the result files.
+# One sweep (or reproduce, or calibration) across the nodes of one Slurm job, as one MPI job: rank 0 hands the
+# runs out one at a time, each rank runs them on --jobs threads, and rank 0 alone writes the journal and the
+# result files.
 #
 #   sbatch scripts/cluster/sweep-mpi.sbatch EXPERIMENT.toml OUT_DIR [more sweep options]
 #   sbatch scripts/cluster/sweep-mpi.sbatch --reproduce OUT_DIR [more reproduce options]
+#   sbatch scripts/cluster/sweep-mpi.sbatch --calibrate CALIBRATION.toml OUT_DIR [more calibrate options]
 #
 # Killed by its time limit? Submit the same command again: it runs with --resume, so it continues from the
 # journal and never repeats a run. Change the #SBATCH lines (or give sbatch options) to fit your cluster;
@@ -16,14 +18,18 @@
 #SBATCH --output=%x-%j.out
 set -euo pipefail
 
-usage="usage: sbatch sweep-mpi.sbatch (EXPERIMENT.toml | --reproduce) OUT_DIR [options]"
+usage="usage: sbatch sweep-mpi.sbatch (EXPERIMENT.toml | --reproduce | --calibrate CALIBRATION.toml) OUT_DIR [options]"
 what=${1:?$usage}
+if [ "$what" = --calibrate ]; then
+  command=(calibrate "${2:?$usage}")
+  shift
+else
+  command=(sweep "$what")
+fi
 out=${2:?$usage}
 shift 2
 if [ "$what" = --reproduce ]; then
   command=(reproduce)
-else
-  command=(sweep "$what")
 fi
 
 stigmergy=${STIGMERGY:-stigmergy}  # the binary; give its path if it is not on PATH

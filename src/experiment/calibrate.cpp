@@ -47,25 +47,28 @@ void check_options(const CalibrateOptions& o) {
   if (!problems.empty()) throw InputError(problems);
 }
 
-// A run for another MPI rank, as one line: the setting, the replicate and the parameters, exactly (17
-// significant digits read back as the same doubles).
-std::string describe_task(int setting, int replicate, const std::vector<double>& theta) {
-  std::string out = fmt::format("{} {}", setting, replicate);
+// A run for another MPI rank, as one line: the setting, the replicate, how many minutes it runs, and the
+// parameters, exactly (17 significant digits read back as the same doubles).
+std::string describe_task(int setting, int replicate, int minutes, const std::vector<double>& theta) {
+  std::string out = fmt::format("{} {} {}", setting, replicate, minutes);
   for (double x : theta) out += fmt::format(" {:.17g}", x);
   return out;
 }
 
 RunTask remake_task(const Calibration& c, const std::string& line) {
   std::istringstream in(line);
-  int setting = -1, replicate = -1;
-  in >> setting >> replicate;
+  int setting = -1, replicate = -1, minutes = 0;
+  in >> setting >> replicate >> minutes;
   std::vector<double> theta(c.parameters.size());
   for (double& x : theta) in >> x;
-  if (!in || setting < 0 || setting >= static_cast<int>(c.settings.size()) || replicate < 0 || replicate >= c.replicates)
+  if (!in || setting < 0 || setting >= static_cast<int>(c.settings.size()) || replicate < 0 ||
+      replicate >= c.replicates || minutes < 1 || minutes > c.settings[setting].max_minutes)
     throw InputError(Problem{"rank 0", "", line, "is not a run of this calibration"});
+  Scenario run = calibration_scenario(c, setting, theta);
+  run.measure.max_minutes = minutes;
   RunTask t;
   t.replicate = replicate;
-  t.scenario = std::make_shared<const Scenario>(calibration_scenario(c, setting, theta));
+  t.scenario = std::make_shared<const Scenario>(std::move(run));
   t.seed = common_seed(c.scenario.seed, replicate);
   return t;
 }
@@ -117,7 +120,9 @@ class SimulatorModel final : public AbcModel {
       for (std::size_t i = 0; i < batch.size(); ++i)
         if (!states[i].rejected) alive.push_back(i);
       if (alive.empty()) break;
-      // This setting's runs of every particle still in the running: from the journal, or to simulate.
+      // This setting's runs of every particle still in the running: from the journal, or to simulate, each no
+      // longer than a median within epsilon needs (setting_horizon).
+      const int horizon = setting_horizon(c_, s, epsilon);
       std::vector<RunTask> tasks;
       for (std::size_t a = 0; a < alive.size(); ++a) {
         const AbcProposal& p = batch[alive[a]];
@@ -135,7 +140,11 @@ class SimulatorModel final : public AbcModel {
             ++resumed_;
             continue;
           }
-          if (!scenario) scenario = std::make_shared<const Scenario>(calibration_scenario(c_, s, p.theta));
+          if (!scenario) {
+            Scenario run = calibration_scenario(c_, s, p.theta);
+            run.measure.max_minutes = horizon;
+            scenario = std::make_shared<const Scenario>(std::move(run));
+          }
           tasks.push_back({static_cast<int>(a), r, scenario, seeds_[r]});
         }
       }
@@ -230,7 +239,8 @@ class SimulatorModel final : public AbcModel {
       finished.fetch_add(1);
     };
     ctx.describe = [&](const RunTask& t) {
-      return describe_task(s, t.replicate, batch[alive[static_cast<std::size_t>(t.point)]].theta);
+      return describe_task(s, t.replicate, t.scenario->measure.max_minutes,
+                           batch[alive[static_cast<std::size_t>(t.point)]].theta);
     };
     const RunnerStats stats = runner_.run(tasks, ctx);
     totals_.simulation_s += stats.simulation_s;

@@ -133,7 +133,7 @@ CalibrationJournal read_calibration_journal(const std::string& path, const Calib
         else if (j.at("seed").get<std::uint64_t>() != common_seed(c.scenario.seed, replicate))
           why = "a seed that is not its replicate's";
         else if (r.theta.size() != c.parameters.size()) why = fmt::format("{} parameter values", r.theta.size());
-        else if (r.run.minutes_recorded < 0 || r.run.minutes_recorded > cap ||
+        else if (r.run.minutes_recorded < 0 || r.run.minutes_recorded > c.settings[setting].max_minutes ||
                  (r.run.minutes_to_single_cluster && *r.run.minutes_to_single_cluster != r.run.minutes_recorded))
           why = fmt::format("{} minutes recorded", r.run.minutes_recorded);
         else if (r.run.clusters_at.size() != minutes_of[setting] || r.run.largest_at.size() != minutes_of[setting])

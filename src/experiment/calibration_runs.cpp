@@ -1,6 +1,7 @@
 #include "experiment/calibration_runs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "stigmergy/statistics.hpp"
@@ -46,13 +47,13 @@ CalibrationRun compact_run(const SweepRun& run, const std::vector<int>& minutes)
 }
 
 double target_value(const Calibration& c, const CalibrationTarget& t, const ParticleRuns& runs) {
-  const int cap = c.scenario.measure.max_minutes;
+  const int cap = c.settings[t.setting].max_minutes;
   const std::vector<CalibrationRun>& at = runs[t.setting];
   switch (t.statistic) {
     case Statistic::kMedianMinutes:
       return median_minutes(at, cap);
     case Statistic::kRatio:
-      return median_minutes(at, cap) / median_minutes(runs[t.denominator], cap);
+      return median_minutes(at, cap) / median_minutes(runs[t.denominator], c.settings[t.denominator].max_minutes);
     case Statistic::kClustersAt:
     case Statistic::kLargestAt: {
       const std::vector<int> minutes = setting_minutes(c, t.setting);
@@ -75,6 +76,20 @@ double target_value(const Calibration& c, const CalibrationTarget& t, const Part
 double target_distance(const CalibrationTarget& t, double simulated) {
   const double z = (simulated - t.observed) / t.scale;
   return z * z;
+}
+
+int setting_horizon(const Calibration& c, int setting, double epsilon) {
+  const int cap = c.settings[setting].max_minutes;
+  if (!std::isfinite(epsilon)) return cap;
+  double horizon = cap;
+  int minutes = 0;
+  for (const CalibrationTarget& t : c.targets) {
+    if (t.setting != setting) continue;
+    if (t.statistic == Statistic::kShareCompleted) return cap;
+    if (t.statistic == Statistic::kClustersAt || t.statistic == Statistic::kLargestAt) minutes = std::max(minutes, t.minute);
+    if (t.statistic == Statistic::kMedianMinutes) horizon = std::min(horizon, t.observed + t.scale * std::sqrt(epsilon));
+  }
+  return std::clamp(std::max(static_cast<int>(std::ceil(horizon)), minutes), 1, cap);
 }
 
 bool target_ready(const CalibrationTarget& t, int settings) {

@@ -45,4 +45,13 @@ double target_distance(const CalibrationTarget& t, double simulated);
 // Whether every setting the target reads is among the first `settings` (those simulated so far).
 bool target_ready(const CalibrationTarget& t, int settings);
 
+// How long the runs of `setting` need to go at tolerance `epsilon` (the cap when it is infinite): a median
+// target of the setting adds more than epsilon once its median lies beyond observed + scale sqrt(epsilon), and
+// the Kaplan-Meier median up to a minute does not depend on what happens after it, so runs stopped there give
+// the same median when it is at most that minute, and "beyond the cap" (a rejection either way) when it is not.
+// At least the minutes the setting's clusters_at and largest_at targets read; the cap with a share_completed
+// target (it needs the whole run). The same for every particle: the runs stay common random numbers, each a
+// prefix of its run to the cap.
+int setting_horizon(const Calibration& c, int setting, double epsilon);
+
 }  // namespace stigmergy

@@ -74,10 +74,12 @@ bool name_is_safe(const std::string& name) {
   });
 }
 
-// Keys that a parameter or a setting cannot set: the calibration's own (its seeds and cap), and names.
-std::optional<std::string> reserved_key(const std::string& key) {
+// Keys that a parameter or a setting cannot set: the calibration's own (its seeds; a parameter also its cap, which
+// a setting may lower for its own runs), and names.
+std::optional<std::string> reserved_key(const std::string& key, bool parameter) {
   if (key == "seed") return "the replicates set the seeds (common random numbers): set the top-level seed";
-  if (key == "measure.max_minutes") return "the cap is the calibration's: set the top-level max_minutes";
+  if (key == "measure.max_minutes" && parameter)
+    return "the cap is the calibration's: set the top-level max_minutes (or a setting's measure.max_minutes)";
   if (key == "name" || key == "source") return "not a model parameter";
   return std::nullopt;
 }
@@ -215,7 +217,7 @@ class Reader {
         continue;
       }
       const std::string kline = line_of(*t, "key");
-      if (const auto why = reserved_key(p.key)) {
+      if (const auto why = reserved_key(p.key, true)) {
         problems_.add(pkey + ".key", fmt::format("\"{}\"", p.key), *why + kline);
         continue;
       }
@@ -320,7 +322,7 @@ class Reader {
         ok = false;
         continue;
       }
-      if (const auto why = reserved_key(full)) {
+      if (const auto why = reserved_key(full, false)) {
         problems_.add(vkey, show(node), *why + line_of(node));
         ok = false;
         continue;
@@ -345,10 +347,15 @@ class Reader {
       if (c_.settings[i].label == s.label) return static_cast<int>(i);
     // Together, the keys must make a scenario (robots that fit the arena, say).
     try {
-      (void)override_scenario(c_.scenario, s.values, c_.source);
+      s.max_minutes = override_scenario(c_.scenario, s.values, c_.source).measure.max_minutes;
     } catch (const InputError& error) {
       for (const Problem& p : error.problems())
         if (!problems_.has_key(p.key)) problems_.add(p.key, p.value, p.allowed + fmt::format(" (in {})", key));
+      return -1;
+    }
+    if (s.max_minutes < 1) {
+      problems_.add(key + ".measure.max_minutes", fmt::format("{}", s.max_minutes),
+                    "must be at least 1 (the cap of the setting's runs)" + line_of(t));
       return -1;
     }
     c_.settings.push_back(std::move(s));
@@ -412,7 +419,7 @@ class Reader {
           problems_.add(tkey + ".statistic", statistic.empty() ? "missing" : fmt::format("\"{}\"", statistic),
                         fmt::format("one of {}", kStatistics) + in("statistic"));
       }
-      if (known) read_statistic_keys(*t, tkey, g, setting, numerator, denominator, cap);
+      if (known) read_statistic_keys(*t, tkey, g, setting, numerator, denominator);
 
       // observed and scale: the distance adds ((simulated - observed) / scale)^2.
       if (!t->contains("observed")) {
@@ -421,7 +428,7 @@ class Reader {
         if (!std::isfinite(g.observed))
           problems_.add(tkey + ".observed", fmt::format("{}", g.observed), "must be a finite number" + in("observed"));
         else if (known)
-          check_observed(g, tkey, cap, in("observed"));
+          check_observed(g, tkey, g.setting >= 0 ? c_.settings[g.setting].max_minutes : cap, in("observed"));
       }
       if (!t->contains("scale")) {
         problems_.add(tkey + ".scale", "missing",
@@ -437,8 +444,7 @@ class Reader {
 
   // Which of setting, numerator, denominator and minute the statistic needs, and which it must not have.
   void read_statistic_keys(const toml::table& t, const std::string& tkey, CalibrationTarget& g,
-                           const toml::table* setting, const toml::table* numerator, const toml::table* denominator,
-                           int cap) {
+                           const toml::table* setting, const toml::table* numerator, const toml::table* denominator) {
     const char* name = to_string(g.statistic);
     auto refuse = [&](const char* key, const char* why) {
       if (t.contains(key))
@@ -465,6 +471,7 @@ class Reader {
       if (setting) g.setting = read_setting(*setting, tkey + ".setting");
     }
     if (by_minute) {
+      const int cap = g.setting >= 0 ? c_.settings[g.setting].max_minutes : c_.scenario.measure.max_minutes;
       if (!t.contains("minute")) need("minute", "the minute of the median curve it reads");
       else if (!problems_.has_key(tkey + ".minute") && (g.minute < 0 || g.minute > cap))
         problems_.add(tkey + ".minute", fmt::format("{}", g.minute),
