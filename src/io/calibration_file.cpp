@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "io/calibration_file.hpp"
+#include "io/key_checks.hpp"
 #include "io/toml_reader.hpp"
 
 namespace stigmergy {
@@ -29,41 +30,14 @@ constexpr const char* kStatistics = "median_minutes, ratio, clusters_at, largest
 // particles.csv's own columns, which a target's name may not take.
 constexpr const char* kReservedColumns[] = {"generation", "particle", "weight", "distance"};
 
-std::string line_of(const toml::node& n) {
-  const auto line = n.source().begin.line;
-  return line > 0 ? fmt::format(" (line {})", line) : std::string();
-}
-
-std::string line_of(const toml::table& t, const char* key) {
+// The line of a table's key, or of the table when the key is absent.
+std::string line_at(const toml::table& t, const char* key) {
   return t.contains(key) ? line_of(*t.get(key)) : line_of(t);
 }
 
-std::optional<KeyValue> to_key_value(const toml::node& n) {
-  if (auto b = n.as_boolean()) return KeyValue{b->get()};
-  if (auto i = n.as_integer()) return KeyValue{i->get()};
-  if (auto d = n.as_floating_point()) return KeyValue{d->get()};
-  if (auto s = n.as_string()) return KeyValue{s->get()};
-  return std::nullopt;
-}
-
-// Checks one value of a key by setting it over the base scenario: the messages of a scenario file's key, naming
-// the calibration file and the value's line; `what` says which part of the file set it when the problem is
-// with another key. False when there was a problem.
+// One value of a key, over the base scenario, with the messages of a scenario file's key.
 bool check_value(const Calibration& c, const std::string& key, const KeyValue& value, int line, ProblemList& problems) {
-  try {
-    (void)override_scenario(c.scenario, {{key, value, line}}, c.source);
-    return true;
-  } catch (const InputError& error) {
-    for (const Problem& p : error.problems()) {
-      if (problems.has_key(p.key)) continue;
-      const bool own = line > 0 ? p.allowed.find("(line ") != std::string::npos : p.key == key;
-      problems.add(p.key, p.value,
-                   own ? p.allowed
-                       : fmt::format("{} (with {} = {}{})", p.allowed, key, to_string(value),
-                                     line > 0 ? fmt::format(", line {}", line) : std::string()));
-    }
-    return false;
-  }
+  return check_key_value(c.scenario, c.source, key, value, line, problems);
 }
 
 bool is_number(const KeyValue& v) { return std::holds_alternative<double>(v) || std::holds_alternative<std::int64_t>(v); }
@@ -104,7 +78,7 @@ class Reader {
   }
 
  private:
-  std::string where(const char* key) const { return line_of(root_, key); }
+  std::string where(const char* key) const { return line_at(root_, key); }
 
   void read_top() {
     TomlReader top(root_, "", problems_);
@@ -144,7 +118,7 @@ class Reader {
     r.read("quantile", c_.quantile);
     r.read("min_acceptance", c_.min_acceptance);
     r.reject_unknown();
-    auto in = [&](const char* key) { return line_of(abc, key); };
+    auto in = [&](const char* key) { return line_at(abc, key); };
     if (!problems_.has_key("abc.population") && (c_.population < 2 || c_.population > kMaxPopulation))
       problems_.add("abc.population", fmt::format("{}", c_.population),
                     fmt::format("must be an integer in [2, {}] (the kernel needs a population's covariance)",
@@ -165,20 +139,8 @@ class Reader {
   // The base scenario: the file (relative to this one), or the built-in paper scenario; then the
   // calibration's seed and cap.
   void load_base_scenario() {
-    if (!scenario_file_.empty()) {
-      std::filesystem::path p(scenario_file_);
-      if (p.is_relative()) p = std::filesystem::path(base_dir_) / p;
-      try {
-        c_.scenario = load_scenario(p.string());
-      } catch (const InputError& error) {
-        std::vector<Problem> named = error.problems();
-        // A missing or unreadable scenario file: say which key of the calibration named it.
-        if (named.size() == 1 && named[0].where == p.string() && named[0].key.empty())
-          named[0] = Problem{c_.source, "scenario", fmt::format("\"{}\"", scenario_file_),
-                             fmt::format("{}: {}", p.string(), named[0].allowed) + where("scenario")};
-        throw InputError(named);
-      }
-    }
+    if (!scenario_file_.empty())
+      c_.scenario = load_named_scenario(scenario_file_, base_dir_, c_.source, where("scenario"));
     c_.scenario_file = scenario_file_;
     c_.scenario_seed = c_.scenario.seed;
     c_.scenario_max_minutes = c_.scenario.measure.max_minutes;
@@ -216,7 +178,7 @@ class Reader {
         problems_.add(pkey + ".key", "missing", "each parameter names a scenario key" + line_of(*t));
         continue;
       }
-      const std::string kline = line_of(*t, "key");
+      const std::string kline = line_at(*t, "key");
       if (const auto why = reserved_key(p.key, true)) {
         problems_.add(pkey + ".key", fmt::format("\"{}\"", p.key), *why + kline);
         continue;
@@ -389,7 +351,7 @@ class Reader {
       r.read("observed", g.observed);
       r.read("scale", g.scale);
       r.reject_unknown();
-      auto in = [&](const char* key) { return line_of(*t, key); };
+      auto in = [&](const char* key) { return line_at(*t, key); };
 
       if (g.name.empty()) {
         problems_.add(tkey + ".name", "missing", "each target has a name (its column in particles.csv)" + line_of(*t));

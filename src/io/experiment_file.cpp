@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "io/experiment_file.hpp"
+#include "io/key_checks.hpp"
 #include "io/toml_reader.hpp"
 
 namespace stigmergy {
@@ -22,36 +23,10 @@ constexpr int kMaxLevels = 10000;
 constexpr int kMaxTrajectories = 10000;
 constexpr long long kMaxRuns = 10000000;  // ten million runs: days of a cluster, far beyond one machine
 
-std::string line_of(const toml::node& n) {
-  const auto line = n.source().begin.line;
-  return line > 0 ? fmt::format(" (line {})", line) : std::string();
-}
-
-std::optional<KeyValue> to_key_value(const toml::node& n) {
-  if (auto b = n.as_boolean()) return KeyValue{b->get()};
-  if (auto i = n.as_integer()) return KeyValue{i->get()};
-  if (auto d = n.as_floating_point()) return KeyValue{d->get()};
-  if (auto s = n.as_string()) return KeyValue{s->get()};
-  return std::nullopt;
-}
-
 // Checks one value of a factor by setting it over the base scenario: the messages of a scenario file's key,
 // naming the experiment file and the value's line.
 void check_value(const Experiment& e, const std::string& key, const KeyValue& value, int line, ProblemList& problems) {
-  try {
-    (void)override_scenario(e.scenario, {{key, value, line}}, e.source);
-  } catch (const InputError& error) {
-    for (const Problem& p : error.problems()) {
-      if (problems.has_key(p.key)) continue;
-      // A problem with another key (pucks that no longer fit a narrower arena) says which value caused it.
-      // A value from a table built in memory (line 0: stigmergy.sweep's dict) has no line to tell them apart.
-      const bool own = line > 0 ? p.allowed.find("(line ") != std::string::npos : p.key == key;
-      problems.add(p.key, p.value,
-                   own ? p.allowed
-                       : fmt::format("{} (with {} = {}{})", p.allowed, key, to_string(value),
-                                     line > 0 ? fmt::format(", line {}", line) : std::string()));
-    }
-  }
+  (void)check_key_value(e.scenario, e.source, key, value, line, problems);
 }
 
 // A range's point at `unit` in [0, 1], mapped to [from, to] (exactly the ends at 0 and 1) and rounded to 12
@@ -139,20 +114,7 @@ Experiment parse_experiment_table(const toml::table& root, const std::string& pa
 
   // The base scenario: the file (relative to this one), or the built-in paper scenario; then the
   // experiment's seed and cap.
-  if (!scenario_file.empty()) {
-    std::filesystem::path p(scenario_file);
-    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-    try {
-      e.scenario = load_scenario(p.string());
-    } catch (const InputError& error) {
-      std::vector<Problem> named = error.problems();
-      // A missing or unreadable scenario file: say which key of the experiment named it.
-      if (named.size() == 1 && named[0].where == p.string() && named[0].key.empty())
-        named[0] = Problem{path, "scenario", fmt::format("\"{}\"", scenario_file),
-                           fmt::format("{}: {}", p.string(), named[0].allowed) + where("scenario")};
-      throw InputError(named);
-    }
-  }
+  if (!scenario_file.empty()) e.scenario = load_named_scenario(scenario_file, base_dir, path, where("scenario"));
   e.scenario.seed = seed;
   if (max_minutes) e.scenario.measure.max_minutes = *max_minutes;
   validate(e.scenario);
