@@ -70,10 +70,7 @@ Action add_calibrate_command(CLI::App& app) {
       "writes particles.csv, generations.csv, posterior.csv, posterior_summary.csv, targets.csv, calibrated.toml, "
       "figures and report.html");
   cmd->add_option("FILE", args->file, "The calibration file (TOML)")->required()->type_name("FILE");
-  cmd->add_option("--jobs", args->jobs,
-                  "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
-                  "results do not depend on it")
-      ->type_name("J");
+  add_jobs_option(*cmd, args->jobs);
   cmd->add_option("--out", args->out_dir, "Output directory (default results/NAME, NAME the calibration's)")
       ->type_name("DIR");
   cmd->add_flag("--resume", args->resume,

@@ -33,6 +33,8 @@ Action add_view_command(CLI::App& app, int argc, char** argv);
 // --threads T (run, bench): the threads each step is spread over; checked by check_threads (bad input:
 // outside [1, kMaxThreads]).
 void add_threads_option(CLI::App& app, int& threads);
+// --jobs J (reproduce, sweep, calibrate): runs at once in this process, one worker thread each.
+void add_jobs_option(CLI::App& app, int& jobs);
 void check_threads(int threads);
 
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.

@@ -63,10 +63,7 @@ Action add_reproduce_command(CLI::App& app) {
   cmd->add_option("--runs", args->runs,
                   fmt::format("Runs per setting (default {}: about two minutes on two idle cores)", kReproduceDefaultRuns))
       ->type_name("N");
-  cmd->add_option("--jobs", args->jobs,
-                  "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
-                  "results do not depend on it")
-      ->type_name("J");
+  add_jobs_option(*cmd, args->jobs);
   add_threads_option(*cmd, args->threads);  // per run: --jobs x --threads threads in all
   cmd->add_option("--max-minutes", args->scenario.max_minutes,
                   "Cap on simulated minutes; a run reaching it is right-censored")

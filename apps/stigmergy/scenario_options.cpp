@@ -39,6 +39,13 @@ void add_threads_option(CLI::App& app, int& threads) {
       ->type_name("T");
 }
 
+void add_jobs_option(CLI::App& app, int& jobs) {
+  app.add_option("--jobs", jobs,
+                 "Runs in parallel in this process, one worker thread each (default: the cores it may use); results "
+                 "do not depend on it")
+      ->type_name("J");
+}
+
 void check_threads(int threads) {
   if (threads < 1 || threads > kMaxThreads)
     throw InputError(Problem{"--threads", "", fmt::format("{}", threads), fmt::format("must be in [1, {}]", kMaxThreads)});

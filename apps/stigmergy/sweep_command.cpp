@@ -68,10 +68,7 @@ Action add_sweep_command(CLI::App& app) {
       "keys, seeded replicates; writes design.csv, runs.csv, points.csv (and effects.csv, claims.csv), figures "
       "and report.html");
   cmd->add_option("FILE", args->file, "The experiment file (TOML)")->required()->type_name("FILE");
-  cmd->add_option("--jobs", args->jobs,
-                  "Runs in parallel in this process, one worker thread each (default: the cores it may use); "
-                  "results do not depend on it")
-      ->type_name("J");
+  add_jobs_option(*cmd, args->jobs);
   add_threads_option(*cmd, args->threads);  // per run: --jobs x --threads threads in all
   cmd->add_option("--out", args->out_dir,
                   "Output directory (default results/NAME, NAME the experiment's; a shard's results/NAME/shard-K-of-N)")

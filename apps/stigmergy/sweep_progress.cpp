@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -101,6 +102,20 @@ class ProgressPrinter {
   int last_decile_ = -1;
 };
 
+// " by SIGTERM" or " (rank 2 ... was sent ...)": what stopped a sweep or a calibration, for its closing line.
+std::string stopped_by_text(const std::string& stopped_by, int signal) {
+  if (!stopped_by.empty()) return " (" + stopped_by + ")";
+  if (signal == SIGINT) return " by SIGINT";
+  if (signal == SIGTERM) return " by SIGTERM";
+  return "";
+}
+
+// "2 workers", or "3 MPI ranks (6 workers; runs per rank 410, 298, 292)".
+std::string workers_text(int ranks, int jobs, const std::vector<int>& runs_by_rank, bool mpi) {
+  if (ranks <= 1 && !mpi) return fmt::format("{} workers", jobs);
+  return fmt::format("{} MPI ranks ({} workers; runs per rank {})", ranks, jobs, fmt::join(runs_by_rank, ", "));
+}
+
 // A calibration's line: its total is unknown until the last generation, so the ETA is the generation's, from
 // the particles accepted so far (generation 0, which accepts every proposal, from its runs).
 class CalibrationPrinter {
@@ -161,19 +176,13 @@ int run_calibration_with_progress(CalibrateOptions o) {
   if (worker) return outcome.complete ? 0 : 128 + (signal ? signal : SIGTERM);
   const std::string journal = (std::filesystem::path(o.out_dir) / kSweepJournal).string();
   if (!outcome.complete) {
-    const std::string by = !outcome.stopped_by.empty() ? " (" + outcome.stopped_by + ")"
-                           : signal == SIGINT          ? std::string(" by SIGINT")
-                           : signal == SIGTERM         ? std::string(" by SIGTERM")
-                                                       : std::string();
+    const std::string by = stopped_by_text(outcome.stopped_by, signal);
     std::fprintf(stderr, "stigmergy: stopped%s: %lld runs kept in %s; continue with the same options and --resume\n",
                  by.c_str(), static_cast<long long>(outcome.runs), journal.c_str());
     return 128 + (signal ? signal : SIGINT);
   }
   const double capacity_s = outcome.wall_s * outcome.jobs;
-  std::string where = fmt::format("{} workers", outcome.jobs);
-  if (outcome.ranks > 1 || o.mpi)
-    where = fmt::format("{} MPI ranks ({} workers; runs per rank {})", outcome.ranks, outcome.jobs,
-                        fmt::join(outcome.runs_by_rank, ", "));
+  const std::string where = workers_text(outcome.ranks, outcome.jobs, outcome.runs_by_rank, o.mpi != nullptr);
   fmt::print("calibrate: {} generation{} (stopped by {}), the posterior is generation {}; {} runs ({} resumed, {} "
              "computed; {} saved by early rejection) in {:.1f} s on {}; simulation {:.1f} s = {:.0f}% of wall x "
              "workers ({:.1f} s of CPU); results in {}\n",
@@ -208,10 +217,7 @@ int run_sweep_with_progress(SweepOptions o, const std::string& what) {
                                 ? fmt::format(" shard {}/{}", outcome.shard.index, outcome.shard.count)
                                 : std::string();
   if (!outcome.complete) {
-    const std::string by = !outcome.stopped_by.empty() ? " (" + outcome.stopped_by + ")"
-                           : signal == SIGINT          ? std::string(" by SIGINT")
-                           : signal == SIGTERM         ? std::string(" by SIGTERM")
-                                                       : std::string();
+    const std::string by = stopped_by_text(outcome.stopped_by, signal);
     std::fprintf(stderr, "stigmergy: stopped%s: %d of %d runs%s kept in %s; continue with the same options%s\n",
                  by.c_str(), outcome.resumed_runs + outcome.computed_runs, outcome.total_runs,
                  shard.empty() ? "" : (" of" + shard).c_str(), journal.c_str(),
@@ -219,10 +225,7 @@ int run_sweep_with_progress(SweepOptions o, const std::string& what) {
     return 128 + (signal ? signal : SIGINT);  // the shell's convention for a death by signal
   }
   const double capacity_s = outcome.wall_s * outcome.jobs;
-  std::string where = fmt::format("{} workers", outcome.jobs);
-  if (outcome.ranks > 1 || o.mpi)
-    where = fmt::format("{} MPI ranks ({} workers; runs per rank {})", outcome.ranks, outcome.jobs,
-                        fmt::join(outcome.runs_by_rank, ", "));
+  const std::string where = workers_text(outcome.ranks, outcome.jobs, outcome.runs_by_rank, o.mpi != nullptr);
   fmt::print("{}{}: {} runs ({} resumed, {} computed) in {:.1f} s on {}; simulation {:.1f} s = {:.0f}% "
              "of wall x workers ({:.1f} s of CPU); {} {}\n",
              what, shard, outcome.total_runs, outcome.resumed_runs, outcome.computed_runs, outcome.wall_s, where,
