@@ -20,6 +20,7 @@
 #include "experiment/calibration_runs.hpp"
 #include "cluster/rank_runner.hpp"
 #include "experiment/sweep_journal.hpp"
+#include "experiment/sweep_results.hpp"
 #include "experiment/sweep_runner.hpp"
 #include "stigmergy/calibration.hpp"
 #include "stigmergy/error.hpp"
@@ -413,14 +414,7 @@ CalibrateOutcome calibrate(const CalibrateOptions& o) {
     write("targets.csv", files.targets_csv);
     write("calibrated.toml", files.calibrated_toml);
     if (!files.calibrated_network_toml.empty()) write(kCalibratedNetworkFile, files.calibrated_network_toml);
-    if (o.on_files) {
-      const fs::path linked = dir / kSweepJournal;  // so that what on_files draws can read the runs' costs
-      std::error_code ec;
-      fs::create_hard_link(journal_path, linked, ec);
-      if (ec) fs::copy_file(journal_path, linked, ec);
-      o.on_files(staged.dir());
-      fs::remove(linked, ec);
-    }
+    if (o.on_files) draw_with_journal(staged.dir(), journal_path, o.on_files);  // the report reads its header
     staged.commit([](const std::string& name) { return name == kCalibratedNetworkFile; });
   }
   outcome.complete = true;

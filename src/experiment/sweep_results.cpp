@@ -7,6 +7,17 @@
 
 namespace stigmergy {
 
+void draw_with_journal(const std::string& dir, const std::string& journal,
+                       const std::function<void(const std::string&)>& on_files) {
+  namespace fs = std::filesystem;
+  const fs::path link = fs::path(dir) / kSweepJournal;
+  std::error_code ec;
+  fs::create_hard_link(journal, link, ec);
+  if (ec) fs::copy_file(journal, link, ec);
+  on_files(dir);
+  fs::remove(link, ec);
+}
+
 void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepRuns& runs, const std::string& out_dir,
                         const ResultJournal& journal, const std::function<void(const std::string&)>& on_files) {
   namespace fs = std::filesystem;
@@ -39,12 +50,7 @@ void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepR
     write(kSweepJournal, *journal.text);  // moved into place with the files
     if (on_files) on_files(staged.dir());
   } else if (on_files) {
-    // The journal linked in, so that what on_files draws can read every run.
-    std::error_code ec;
-    fs::create_hard_link(journal.path, link, ec);
-    if (ec) fs::copy_file(journal.path, link, ec);
-    on_files(staged.dir());
-    fs::remove(link, ec);
+    draw_with_journal(staged.dir(), journal.path, on_files);
   }
   staged.commit();
 }

@@ -17,6 +17,11 @@ struct ResultJournal {
   const std::string* text = nullptr;
 };
 
+// Calls on_files(dir) (figures, report.html, drawn in a staging directory) with `journal` hard-linked (or copied)
+// into `dir` as its .journal.jsonl, so that what it draws can read every run; the link goes again afterwards.
+void draw_with_journal(const std::string& dir, const std::string& journal,
+                       const std::function<void(const std::string&)>& on_files);
+
 // Stages the result files of `runs` (every run done) in out_dir, lets on_files add its figures, and moves
 // everything into place together: a failure part way leaves out_dir as it was.
 void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepRuns& runs, const std::string& out_dir,

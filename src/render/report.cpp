@@ -427,21 +427,23 @@ std::string reproduce_report(const fs::path& dir) {
               body);
 }
 
-// The experiment's name and design, from the journal's header when it is there.
-std::string sweep_title(const fs::path& dir) {
-  const fs::path journal = dir / ".journal.jsonl";
-  if (fs::exists(journal)) {
-    std::ifstream in(journal);
-    std::string line;
-    if (std::getline(in, line)) {
-      try {
-        const nlohmann::json h = nlohmann::json::parse(line);
-        return fmt::format("stigmergy sweep: {}", h.value("experiment", std::string("an experiment")));
-      } catch (const std::exception&) {
-      }
+// A value of the header line of the directory's journal (a sweep's experiment, a calibration's name), or
+// `fallback` when there is none.
+std::string journal_header_value(const fs::path& dir, const char* key, const std::string& fallback) {
+  std::ifstream in(dir / ".journal.jsonl");
+  std::string line;
+  if (in && std::getline(in, line)) {
+    try {
+      return nlohmann::json::parse(line).value(key, fallback);
+    } catch (const std::exception&) {
     }
   }
-  return "stigmergy sweep";
+  return fallback;
+}
+
+std::string sweep_title(const fs::path& dir) {
+  const std::string experiment = journal_header_value(dir, "experiment", "");
+  return experiment.empty() ? std::string("stigmergy sweep") : "stigmergy sweep: " + experiment;
 }
 
 std::string sweep_report(const fs::path& dir) {
@@ -486,18 +488,7 @@ std::string sweep_report(const fs::path& dir) {
 // A calibration: the posterior (posterior_summary.csv), how well it meets each target (targets.csv), the
 // figures, the generations and calibrated.toml.
 std::string calibration_report(const fs::path& dir) {
-  std::string name = "a calibration";
-  const fs::path journal = dir / ".journal.jsonl";
-  if (fs::exists(journal)) {
-    std::ifstream in(journal);
-    std::string line;
-    if (std::getline(in, line)) {
-      try {
-        name = nlohmann::json::parse(line).value("calibration", name);
-      } catch (const std::exception&) {
-      }
-    }
-  }
+  const std::string name = journal_header_value(dir, "calibration", "a calibration");
   const Csv generations = read_csv((dir / "generations.csv").string());
   const Csv posterior = read_csv((dir / "posterior.csv").string());
   const int complete = generations.column("complete");
