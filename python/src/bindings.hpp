@@ -99,6 +99,32 @@ KeyValue key_value(const std::string& where, const std::string& key, py::handle 
 // A seed: an int in [0, 2^64); ValueError otherwise.
 std::uint64_t seed_value(const std::string& where, py::handle value);
 
+// Ctrl-C for a sweep or a calibration run with the GIL released: Python's handlers run only with the GIL, so the
+// engine's progress callback (on the calling thread, every 0.1 s) calls poll(), which checks them and sets the
+// stop flag the workers watch (they keep every finished run in the journal); once the engine has returned,
+// rethrow() raises the KeyboardInterrupt.
+class EngineInterrupt {
+ public:
+  const std::atomic<bool>* flag() const { return &stop_; }
+  void poll() {
+    if (stop_) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted_.emplace();
+      stop_ = true;
+    }
+  }
+  void rethrow() {
+    if (!interrupted_) return;
+    interrupted_->restore();
+    throw py::error_already_set();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::optional<py::error_already_set> interrupted_;
+};
+
 // Checks for Ctrl-C (Python's signal handlers run only with the GIL) about every 0.1 s of wall time, from
 // the engine's loop with the GIL released; throws error_already_set for a KeyboardInterrupt.
 class SignalPoll {

@@ -5,7 +5,6 @@
 // (python/stigmergy/_calibrate.py).
 #include <pybind11/stl.h>
 
-#include <atomic>
 #include <optional>
 
 #include <fmt/format.h>
@@ -63,29 +62,16 @@ py::dict run_calibration(const py::object& calibration, int jobs, const std::str
   o.out_dir = out_dir;
   o.resume = resume;
   o.check_invariants = check_invariants.is_none() ? kInvariantsByDefault : check_invariants.cast<bool>();
-  // Ctrl-C: Python's handlers run only with the GIL; the progress callback (on this thread, every 0.1 s)
-  // checks them and stops the workers, which keep every finished run in the journal.
-  std::atomic<bool> stop{false};
-  std::optional<py::error_already_set> interrupted;
-  o.stop = &stop;
+  EngineInterrupt interrupt;  // Ctrl-C
+  o.stop = interrupt.flag();
   o.progress_period_s = 0.1;
-  o.on_progress = [&](const CalibrateProgress&) {
-    if (stop) return;
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) {
-      interrupted.emplace();
-      stop = true;
-    }
-  };
+  o.on_progress = [&](const CalibrateProgress&) { interrupt.poll(); };
   CalibrateOutcome outcome;
   {
     py::gil_scoped_release nogil;
     outcome = calibrate(o);
   }
-  if (interrupted) {
-    interrupted->restore();
-    throw py::error_already_set();
-  }
+  interrupt.rethrow();
   py::dict d;
   d["name"] = o.calibration.name;
   d["complete"] = outcome.complete;

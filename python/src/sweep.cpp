@@ -4,7 +4,6 @@
 // package's stigmergy.sweep() reads the files it writes into DataFrames (python/stigmergy/_sweep.py).
 #include <pybind11/stl.h>
 
-#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -67,29 +66,16 @@ py::dict run_sweep(const py::object& experiment, int jobs, const std::string& ou
   o.out_dir = out_dir;
   o.resume = resume;
   o.check_invariants = check_invariants.is_none() ? kInvariantsByDefault : check_invariants.cast<bool>();
-  // Ctrl-C: Python's handlers run only with the GIL; the progress callback (on this thread, every 0.1 s)
-  // checks them and stops the workers, which keep every finished run in the journal.
-  std::atomic<bool> stop{false};
-  std::optional<py::error_already_set> interrupted;
-  o.stop = &stop;
+  EngineInterrupt interrupt;  // Ctrl-C
+  o.stop = interrupt.flag();
   o.progress_period_s = 0.1;
-  o.on_progress = [&](const SweepProgress&) {
-    if (stop) return;
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) {
-      interrupted.emplace();
-      stop = true;
-    }
-  };
+  o.on_progress = [&](const SweepProgress&) { interrupt.poll(); };
   SweepOutcome outcome;
   {
     py::gil_scoped_release nogil;
     outcome = sweep(o);
   }
-  if (interrupted) {
-    interrupted->restore();
-    throw py::error_already_set();
-  }
+  interrupt.rethrow();
   py::dict d;
   d["name"] = o.experiment.name;
   d["report"] = o.experiment.report == ReportKind::kSweep ? "sweep" : "reproduce";
