@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <cairo.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -96,6 +98,32 @@ std::string without_cpu(const std::string& csv) {
   return out;
 }
 
+// An SVG's text, its tags removed (a label broken over lines reads as its pieces in order, with no space).
+std::string svg_text(const std::string& svg) {
+  std::string out;
+  bool in_tag = false;
+  for (char c : svg) {
+    if (c == '<') in_tag = true;
+    else if (c == '>') in_tag = false;
+    else if (!in_tag && !std::isspace(static_cast<unsigned char>(c))) out += c;
+  }
+  return out;
+}
+
+// The PNG decodes (cairo) to the size its SVG declares: the same terminal size, a picture, not an empty file.
+void expect_png_of_the_svgs_size(const fs::path& png, const fs::path& svg) {
+  SCOPED_TRACE(png.string());
+  const std::string text = read_file(svg);
+  const std::size_t w = text.find("width=\""), h = text.find("height=\"");
+  ASSERT_NE(w, std::string::npos);
+  ASSERT_NE(h, std::string::npos);
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(s), std::stoi(text.substr(w + 7)));
+  EXPECT_EQ(cairo_image_surface_get_height(s), std::stoi(text.substr(h + 8)));
+  cairo_surface_destroy(s);
+}
+
 #ifdef STIGMERGY_MPIEXEC
 std::string mpirun(int ranks) {
   std::string words = std::string("'") + STIGMERGY_MPIEXEC + "' --oversubscribe -np " + std::to_string(ranks);
@@ -134,9 +162,27 @@ TEST_F(CalibrateCli, WritesItsFilesAndFiguresTheSameForOneAndTwoWorkers) {
       << r.out;
   const fs::path dir = scratch_ / "out";
   for (const char* f : {"particles.csv", "generations.csv", "posterior.csv", "posterior_summary.csv", "targets.csv",
-                        "calibrated.toml", "marginals.png", "marginals.svg", "marginals.gp", "pairs.png", "pairs.svg",
-                        "pairs.gp", "progress.png", "progress.svg", "progress.gp", "report.html", ".journal.jsonl"})
+                        "calibrated.toml", "targets.png", "targets.svg", "targets.gp", "marginals.png", "marginals.svg",
+                        "marginals.gp", "pairs.png", "pairs.svg", "pairs.gp", "progress.png", "progress.svg",
+                        "progress.gp", "report.html", ".journal.jsonl"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // The figures follow the sweep's rules (issue 26): the targets figure names every target on its axis, the
+  // marginals have one key beside their panels (not one over each), and each PNG is the picture of its SVG.
+  for (const char* stem : {"targets", "marginals", "pairs", "progress"})
+    expect_png_of_the_svgs_size(dir / (std::string(stem) + ".png"), dir / (std::string(stem) + ".svg"));
+  const std::string targets_svg = svg_text(read_file(dir / "targets.svg"));
+  for (const char* target : {"rules-clusters-15", "immune-clusters-8", "immune-median"})
+    EXPECT_NE(targets_svg.find(target), std::string::npos) << target << " is not named on the targets' axis";
+  const std::string marginals_svg = read_file(dir / "marginals.svg");
+  for (const char* entry : {"generation 0 (from the prior)", "generation 2 (the posterior)"}) {
+    std::size_t count = 0;
+    for (std::size_t at = marginals_svg.find(entry); at != std::string::npos; at = marginals_svg.find(entry, at + 1))
+      ++count;
+    EXPECT_EQ(count, 1u) << entry << ": the marginals' key is drawn once, beside the panels";
+  }
+  const std::string report = read_file(dir / "report.html");
+  EXPECT_NE(report.find("is a finding of the paper the posterior reproduces"), std::string::npos);
+  EXPECT_NE(report.find("a parameter the targets identify"), std::string::npos);
   const stigmergy::Csv particles = stigmergy::read_csv((dir / "particles.csv").string());
   EXPECT_EQ(particles.header,
             (std::vector<std::string>{"generation", "particle", "weight", "distance", "robots.speed_mps",
@@ -213,6 +259,19 @@ TEST_F(CalibrateCli, WritesItsFilesAndFiguresTheSameForOneAndTwoWorkers) {
   ASSERT_EQ(calibrate(horizon, "h2", {"--jobs", "2", "--no-figures"}).status, 0);
   expect_same_files("h1", "h2");
   EXPECT_GT(stopped_at_the_horizon(scratch_ / "h1" / ".journal.jsonl"), 0);
+}
+
+// One generation (a first look at a study's cost: --generations 1) has no finite epsilon, which gnuplot cannot
+// put on a log axis by itself: the figures and the report are still drawn, the tolerance's panel saying why it is
+// empty.
+TEST_F(CalibrateCli, OneGenerationDrawsEveryFigure) {
+  const CliResult r = calibrate(file("small.toml", kSmall), "one", {"--generations", "1", "--population", "4"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = scratch_ / "one";
+  for (const char* stem : {"targets", "marginals", "pairs", "progress"})
+    expect_png_of_the_svgs_size(dir / (std::string(stem) + ".png"), dir / (std::string(stem) + ".svg"));
+  EXPECT_NE(read_file(dir / "progress.svg").find("no finite epsilon yet"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
 }
 
 TEST_F(CalibrateCli, KilledPartWayAndResumedGivesTheSameFiles) {

@@ -148,4 +148,9 @@ std::string beyond_cap_key(int cap_minutes, const std::string& what) {
                      gp_string(beyond_cap_key_text(cap_minutes, what)));
 }
 
+std::string screen_x(int px, int width) { return fmt::format("{:.4f}", static_cast<double>(px) / width); }
+std::string screen_y(int px_from_top, int height) {
+  return fmt::format("{:.4f}", 1.0 - static_cast<double>(px_from_top) / height);
+}
+
 }  // namespace stigmergy

@@ -63,4 +63,9 @@ std::string beyond_cap_term(const std::string& data, const std::string& x_expr, 
 std::string beyond_cap_key(int cap_minutes, const std::string& what = "median");
 std::string beyond_cap_key_text(int cap_minutes, const std::string& what = "median");
 
+// A position in pixels of a figure (from its left, or from its top) as gnuplot's screen coordinate, for
+// `set lmargin at screen ...`, `set key at screen ...`: the layouts are worked out in pixels.
+std::string screen_x(int px, int width);
+std::string screen_y(int px_from_top, int height);
+
 }  // namespace stigmergy

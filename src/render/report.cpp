@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "render/calibration_figures.hpp"
 #include "render/csv.hpp"
 #include "render/png_preview.hpp"
 #include "render/report_page.hpp"
@@ -504,15 +505,8 @@ std::string calibration_report(const fs::path& dir) {
             "((simulated - observed) / scale)^2), and the posterior's simulated values: weighted median, 5% and 95% "
             "points (targets.csv).</p>\n" +
             csv_table(read_csv((dir / "targets.csv").string()));
-  body += figure(dir, "marginals",
-                 "Each parameter's marginal posterior in every generation (weighted histograms over the prior's "
-                 "range; early generations faint). Redraw: <code>gnuplot marginals.gp</code>.");
-  body += figure(dir, "pairs",
-                 "The posterior's particles, parameter against parameter, each point's area by its weight. Redraw: "
-                 "<code>gnuplot pairs.gp</code>.");
-  body += figure(dir, "progress",
-                 "The tolerance epsilon and the share of proposals accepted in each generation. Redraw: "
-                 "<code>gnuplot progress.gp</code>.");
+  for (const CalibrationFigureCaption& c : calibration_figure_captions())
+    body += figure(dir, c.stem, fmt::format("{} Redraw: <code>gnuplot {}.gp</code>.", escape(c.caption), escape(c.stem)));
   body += "<h2>Generations</h2>\n<p>generations.csv: proposals up to the last one accepted, the effective sample size "
           "of the weights, the runs simulated (every proposal evaluated), the runs early rejection saved, and their "
           "CPU seconds.</p>\n" +

@@ -306,11 +306,6 @@ ResponseLayout response_layout(const ResponseFigure& f, int cap_minutes) {
   return l;
 }
 
-std::string screen_x(int px, int width) { return fmt::format("{:.4f}", static_cast<double>(px) / width); }
-std::string screen_y(int px_from_top, int height) {
-  return fmt::format("{:.4f}", 1.0 - static_cast<double>(px_from_top) / height);
-}
-
 // Two panels against the factor's value: (a) the Kaplan-Meier median minutes to one cluster with its 95%
 // interval, (b) the restricted mean to the cap with its interval; one line per group. A median beyond the cap
 // is a triangle at the cap (a bar below it to its interval's lower end); an interval open above ends at the
