@@ -4,6 +4,7 @@
 // immune network's alpha, which Rules 1-5 never read) keeps its prior's spread. Small: 20 simulated minutes.
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -57,9 +58,26 @@ TEST(CalibrationRecovery, TheTrueSpeedLiesInThePosteriorsNinetyPercentInterval) 
   o.jobs = 2;
   o.out_dir = out.string();
   o.check_invariants = false;
+  std::vector<CalibrateProgress> ticks;
+  o.progress_period_s = 0.01;
+  o.on_progress = [&](const CalibrateProgress& p) { ticks.push_back(p); };
   const CalibrateOutcome outcome = calibrate(o);
   ASSERT_TRUE(outcome.complete);
   EXPECT_EQ(outcome.posterior, 2);
+  // Progress: generation 0's runs are known in advance (16 proposals x 1 setting x 3 replicates), so the command
+  // line has an ETA before it accepts its population at once; a later generation's are not. Each generation
+  // counts its own runs.
+  int in_generation_0 = 0;
+  for (const CalibrateProgress& p : ticks) {
+    EXPECT_EQ(p.generation_runs_planned, p.generation == 0 ? 48 : 0);
+    EXPECT_EQ(p.generation_runs, p.generation_computed_runs);  // nothing resumed
+    EXPECT_LE(p.generation_runs, outcome.runs - 48);  // a later generation's without generation 0's
+    if (p.generation == 0) {
+      EXPECT_LE(p.generation_runs, 48);
+      ++in_generation_0;
+    }
+  }
+  EXPECT_GT(in_generation_0, 0);
   const Csv summary = read_csv((out / "posterior_summary.csv").string());
   SCOPED_TRACE(read_whole_file((out / "posterior_summary.csv").string()));
   const int q05 = summary.column("q05"), q95 = summary.column("q95"), sd = summary.column("sd");

@@ -117,13 +117,17 @@ std::string workers_text(int ranks, int jobs, const std::vector<int>& runs_by_ra
 }
 
 // A calibration's line: its total is unknown until the last generation, so the ETA is the generation's, from
-// the particles accepted so far (generation 0, which accepts every proposal, from its runs).
+// the particles accepted so far; generation 0, which accepts its whole population at once when its runs are done,
+// from its runs (an early one: its settings come in order and the last may be the dearest, the random walk's).
 class CalibrationPrinter {
  public:
   void operator()(const CalibrateProgress& p) {
     std::string eta = "--:--";
     if (p.accepted > 0 && p.accepted < p.population)
       eta = clock_text(p.generation_elapsed_s / p.accepted * (p.population - p.accepted));
+    else if (p.accepted == 0 && p.generation_computed_runs > 0 && p.generation_runs < p.generation_runs_planned)
+      eta = clock_text(p.generation_elapsed_s / static_cast<double>(p.generation_computed_runs) *
+                       static_cast<double>(p.generation_runs_planned - p.generation_runs));
     const std::string epsilon = std::isinf(p.epsilon) ? std::string("inf") : fmt::format("{:.4g}", p.epsilon);
     const std::string text =
         fmt::format("generation {}/{} (epsilon {}): {}/{} accepted of {} proposed, {} runs, {} elapsed, generation ETA {}",

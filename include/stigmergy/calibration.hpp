@@ -106,6 +106,9 @@ struct CalibrateProgress {
   std::int64_t resumed_runs = 0;
   double elapsed_s = 0.0;             // of this call
   double generation_elapsed_s = 0.0;  // since the generation began
+  // This generation's runs so far (resumed ones included), those of them this call simulated, and all of them when
+  // they are known in advance, else 0: generation 0's, where every proposal is accepted and runs every setting.
+  std::int64_t generation_runs = 0, generation_computed_runs = 0, generation_runs_planned = 0;
 };
 
 struct CalibrateOptions {

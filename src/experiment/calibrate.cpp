@@ -195,6 +195,12 @@ class SimulatorModel final : public AbcModel {
     p.runs = resumed_ + pump_.durable_lines();
     p.elapsed_s = seconds_since(start_);
     p.generation_elapsed_s = seconds_since(generation_start_);
+    // Counted as the runs finish (the journal's durable lines lag behind them), so each generation has its own.
+    p.generation_computed_runs = computed_.load() - generation_computed_start_;
+    p.generation_runs = p.generation_computed_runs + resumed_ - generation_resumed_start_;
+    if (generation_ == 0)
+      p.generation_runs_planned =
+          static_cast<std::int64_t>(c_.population) * static_cast<std::int64_t>(c_.settings.size()) * c_.replicates;
     return p;
   }
   void tick() const {
@@ -215,6 +221,8 @@ class SimulatorModel final : public AbcModel {
     accepted_ = 0;
     evaluated_ = 0;
     generation_start_ = Clock::now();
+    generation_computed_start_ = computed_.load();
+    generation_resumed_start_ = resumed_;
   }
 
   // One round of the runner: `tasks` (setting s of the particles `alive`), each finished run kept in its
@@ -268,6 +276,7 @@ class SimulatorModel final : public AbcModel {
   bool started_ = false;
   int generation_ = 0, accepted_ = 0;
   std::int64_t evaluated_ = 0;
+  std::int64_t generation_resumed_start_ = 0, generation_computed_start_ = 0;  // the runs when the generation began
   double epsilon_ = 0.0;
   Clock::time_point start_ = Clock::now(), generation_start_ = Clock::now();
 };
