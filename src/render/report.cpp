@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "render/calibration_figures.hpp"
 #include "render/csv.hpp"
 #include "render/png_preview.hpp"
 #include "render/report_page.hpp"
@@ -428,21 +429,23 @@ std::string reproduce_report(const fs::path& dir) {
               body);
 }
 
-// The experiment's name and design, from the journal's header when it is there.
-std::string sweep_title(const fs::path& dir) {
-  const fs::path journal = dir / ".journal.jsonl";
-  if (fs::exists(journal)) {
-    std::ifstream in(journal);
-    std::string line;
-    if (std::getline(in, line)) {
-      try {
-        const nlohmann::json h = nlohmann::json::parse(line);
-        return fmt::format("stigmergy sweep: {}", h.value("experiment", std::string("an experiment")));
-      } catch (const std::exception&) {
-      }
+// A value of the header line of the directory's journal (a sweep's experiment, a calibration's name), or
+// `fallback` when there is none.
+std::string journal_header_value(const fs::path& dir, const char* key, const std::string& fallback) {
+  std::ifstream in(dir / ".journal.jsonl");
+  std::string line;
+  if (in && std::getline(in, line)) {
+    try {
+      return nlohmann::json::parse(line).value(key, fallback);
+    } catch (const std::exception&) {
     }
   }
-  return "stigmergy sweep";
+  return fallback;
+}
+
+std::string sweep_title(const fs::path& dir) {
+  const std::string experiment = journal_header_value(dir, "experiment", "");
+  return experiment.empty() ? std::string("stigmergy sweep") : "stigmergy sweep: " + experiment;
 }
 
 std::string sweep_report(const fs::path& dir) {
@@ -479,6 +482,41 @@ std::string sweep_report(const fs::path& dir) {
   return page(sweep_title(dir), lead, body);
 }
 
+// A calibration: the posterior (posterior_summary.csv), how well it meets each target (targets.csv), the
+// figures, the generations and calibrated.toml.
+std::string calibration_report(const fs::path& dir) {
+  const std::string name = journal_header_value(dir, "calibration", "a calibration");
+  const Csv generations = read_csv((dir / "generations.csv").string());
+  const Csv posterior = read_csv((dir / "posterior.csv").string());
+  const int complete = generations.column("complete");
+  int done = 0;
+  for (const auto& row : generations.rows) done += row[complete] == "1" ? 1 : 0;
+  const std::string lead = fmt::format(
+      "ABC-SMC (Beaumont et al. 2009, with Del Moral et al. 2012's adaptive tolerance): {} generation{} of {} "
+      "particles; the posterior is the last complete one. Every particle of every generation is in particles.csv.",
+      done, done == 1 ? "" : "s", posterior.rows.size());
+  std::string body;
+  if (fs::exists(dir / "posterior_summary.csv"))
+    body += "<h2>Posterior</h2>\n<p>Per parameter: its prior, and the weighted posterior median with its 5% and 95% "
+            "points (posterior_summary.csv); <code>calibrated</code> is the value calibrated.toml sets.</p>\n" +
+            csv_table(read_csv((dir / "posterior_summary.csv").string()));
+  if (fs::exists(dir / "targets.csv"))
+    body += "<h2>Targets</h2>\n<p>Per target: the value observed in the paper, its scale (the distance adds "
+            "((simulated - observed) / scale)^2), and the posterior's simulated values: weighted median, 5% and 95% "
+            "points (targets.csv).</p>\n" +
+            csv_table(read_csv((dir / "targets.csv").string()));
+  for (const CalibrationFigureCaption& c : calibration_figure_captions())
+    body += figure(dir, c.stem, fmt::format("{} Redraw: <code>gnuplot {}.gp</code>.", escape(c.caption), escape(c.stem)));
+  body += "<h2>Generations</h2>\n<p>generations.csv: proposals up to the last one accepted, the effective sample size "
+          "of the weights, the runs simulated (every proposal evaluated), the runs early rejection saved, and their "
+          "CPU seconds.</p>\n" +
+          csv_table(generations);
+  if (fs::exists(dir / "calibrated.toml"))
+    body += "<h2>The calibrated scenario</h2>\n<details><summary>calibrated.toml</summary><pre>" +
+            escape(read_whole_file((dir / "calibrated.toml").string())) + "</pre></details>\n";
+  return page(fmt::format("stigmergy calibrate: {}", name), lead, body);
+}
+
 }  // namespace
 
 void write_report(const std::string& dir) {
@@ -494,10 +532,11 @@ void write_report(const std::string& dir) {
     case OutputKind::kSweep:
       html = sweep_report(d);
       break;
+    case OutputKind::kCalibration:
+      html = calibration_report(d);
+      break;
     case OutputKind::kUnknown:
-      throw InputError(Problem{"DIR", "", dir,
-                               "an output directory of `stigmergy run --out` (minutes.csv, run.json), of "
-                               "`stigmergy reproduce` (curves.csv) or of `stigmergy sweep` (design.csv, points.csv)"});
+      throw InputError(Problem{"DIR", "", dir, kOutputKinds});
   }
   write_file_atomic((d / "report.html").string(), html);
 }
