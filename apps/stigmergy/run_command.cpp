@@ -16,6 +16,7 @@
 #include "stigmergy/invariants.hpp"
 #include "stigmergy/network_trace.hpp"
 #include "stigmergy/outputs.hpp"
+#include "stigmergy/run_record.hpp"
 #include "stigmergy/staged_output.hpp"
 #include "run_pictures.hpp"
 
@@ -109,37 +110,22 @@ int run(const RunArgs& args) {
   pucks += last_pucks;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const MinuteRecord& last = result.minutes.back();
-  const std::string outcome = result.minutes_to_single_cluster
-                                  ? fmt::format("one cluster at minute {}", *result.minutes_to_single_cluster)
-                                  : fmt::format("censored at minute {}", last.minute);
+  const RunRecord record = run_record(result);
+  const std::string outcome = record.minutes_to_single_cluster
+                                  ? fmt::format("one cluster at minute {}", *record.minutes_to_single_cluster)
+                                  : fmt::format("censored at minute {}", record.minutes_recorded);
   fmt::print("{} controller={} robots={} seed={}: {}; clusters={} largest={}; pickups={} drops={} "
              "contacts={}; {:.2f} s wall\n",
-             s.name, s.controller, s.robots.count, s.seed, outcome, last.clusters, last.largest_cluster,
-             result.counters.pickups, result.counters.drops,
-             result.counters.wall_contacts + result.counters.robot_contacts, wall_s);
+             s.name, s.controller, s.robots.count, s.seed, outcome, record.final_clusters,
+             record.final_largest_cluster, record.counters.pickups, record.counters.drops,
+             record.counters.wall_contacts + record.counters.robot_contacts, wall_s);
 
   if (!args.out_dir.empty()) {
-    namespace fs = std::filesystem;
-    const fs::path dir(staged->dir());
-    nlohmann::ordered_json j;
-    j["scenario"] = to_json(s);
-    j["controller"] = s.controller;
-    j["robots"] = s.robots.count;
-    j["seed"] = s.seed;
-    j["minutes_to_single_cluster"] =
-        result.minutes_to_single_cluster ? nlohmann::ordered_json(*result.minutes_to_single_cluster) : nullptr;
-    j["minutes_recorded"] = last.minute;
-    j["final_clusters"] = last.clusters;
-    j["final_largest_cluster"] = last.largest_cluster;
-    j["pickups"] = result.counters.pickups;
-    j["drops"] = result.counters.drops;
-    j["wall_contacts"] = result.counters.wall_contacts;
-    j["robot_contacts"] = result.counters.robot_contacts;
-    j["steps"] = result.steps;
-    write_file_atomic((dir / "minutes.csv").string(), minutes_csv(result.minutes));
-    write_file_atomic((dir / "pucks.csv").string(), pucks);
-    write_file_atomic((dir / "run.json").string(), j.dump(2) + "\n");
+    RunFiles files;
+    files.minutes_csv = minutes_csv(result.minutes);
+    files.pucks_csv = std::move(pucks);
+    pictures.add_record_files(files);
+    write_run_files(staged->dir(), run_json(s, record), files);
     pictures.write(result, staged->dir());
     staged->commit(is_run_picture);
   }

@@ -101,15 +101,18 @@ bool is_run_picture(const std::string& name) {
   return std::regex_match(name, kPicture);
 }
 
+void RunPictures::add_record_files(RunFiles& files) const {
+  files.robots_csv = robots_csv_ + last_robots_;
+  if (observe_every_steps_ > 0) {
+    files.trajectory_csv = replay_.trajectory_csv();
+    files.puck_events_csv = replay_.puck_events_csv();
+  }
+}
+
 void RunPictures::write(const RunResult& result, const std::string& out) {
   if (out_dir_.empty()) return;
   namespace fs = std::filesystem;
   const fs::path dir(out);
-  write_file_atomic((dir / "robots.csv").string(), robots_csv_ + last_robots_);
-  if (observe_every_steps_ > 0) {
-    write_file_atomic((dir / "trajectory.csv").string(), replay_.trajectory_csv());
-    write_file_atomic((dir / "puck_events.csv").string(), replay_.puck_events_csv());
-  }
   for (const auto& [name, bytes] : snapshots_) write_file_atomic((dir / name).string(), bytes);
   const int last = result.minutes.back().minute;
   for (int m : options_.snapshot_minutes)

@@ -1,5 +1,5 @@
 // The pictures of `stigmergy run --out`: snapshots at chosen minutes, the replay record (robots.csv,
-// trajectory.csv, puck_events.csv), the curves and report.html. Kept apart from run_command.cpp, which only
+// trajectory.csv, puck_events.csv, for the run record's files), the curves and report.html. Kept apart from run_command.cpp, which only
 // wires it in.
 #pragma once
 
@@ -11,6 +11,7 @@
 
 #include "stigmergy/experiment.hpp"
 #include "stigmergy/render.hpp"
+#include "stigmergy/run_record.hpp"
 
 namespace stigmergy::cli {
 
@@ -36,8 +37,10 @@ class RunPictures {
   RunPictures(const PictureOptions& options, const Scenario& s, const std::string& out_dir);
   // Chains its recorders onto the run's hooks, keeping those already set.
   void attach(RunOptions& run);
-  // After the run, with run.json and minutes.csv written into `dir` (the staging directory of --out): the
-  // record files, the snapshots, the curves and report.html. Notes (snapshots not drawn) go to stderr.
+  // After the run: the record files it kept (robots.csv, and the replay's trajectory.csv and puck_events.csv).
+  void add_record_files(RunFiles& files) const;
+  // After the run, with the record files written into `dir` (the staging directory of --out): the snapshots,
+  // the curves and report.html. Notes (snapshots not drawn) go to stderr.
   void write(const RunResult& result, const std::string& dir);
 
  private:

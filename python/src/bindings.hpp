@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "stigmergy/archive.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/experiment.hpp"
@@ -61,6 +63,9 @@ class BusyGuard {
 
 // Thrown (with the GIL released) out of the engine's loop after a step in which a Python controller failed.
 struct ControllerFailed {};
+
+// JSON as Python values (None, bool, int, float, str, list, dict): numbers keep their exact double.
+py::object to_python(const nlohmann::ordered_json& j);
 
 // The registration of each part of the module.
 void bind_scenario(py::module_& m);

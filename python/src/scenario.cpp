@@ -13,9 +13,6 @@
 
 namespace stigmergy::python {
 
-namespace {
-
-// JSON as Python values: numbers keep their exact double.
 py::object to_python(const nlohmann::ordered_json& j) {
   switch (j.type()) {
     case nlohmann::ordered_json::value_t::null: return py::none();
@@ -37,6 +34,8 @@ py::object to_python(const nlohmann::ordered_json& j) {
     default: return py::none();
   }
 }
+
+namespace {
 
 // Every parameter as run.json echoes it, the network always included (to_json leaves it out unless the
 // controller is immune).

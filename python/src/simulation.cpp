@@ -12,6 +12,7 @@
 #include "stigmergy/controller.hpp"
 #include "stigmergy/invariants.hpp"
 #include "stigmergy/render.hpp"
+#include "stigmergy/run_record.hpp"
 #include "stigmergy/step.hpp"
 
 namespace stigmergy::python {
@@ -24,9 +25,10 @@ BusyGuard::~BusyGuard() { sim_.busy = false; }
 
 namespace {
 
-// The outcome of sim.run() (and a row of run_many): run.json's fields, and minutes.csv as a DataFrame.
+// The outcome of sim.run(): run.json's record, and minutes.csv as a DataFrame.
 struct Outcome {
-  RunResult result;
+  RunRecord record;
+  double simulated_s = 0.0;
   py::object minutes;  // pandas.DataFrame: minute, clusters, largest_cluster
 };
 
@@ -54,22 +56,8 @@ py::object minutes_frame(const std::vector<MinuteRecord>& minutes) {
   return py::module_::import("pandas").attr("DataFrame")(columns);
 }
 
-// run.json's outcome fields (stigmergy run --out), in its order.
-py::dict outcome_fields(const RunResult& r) {
-  py::dict d;
-  const MinuteRecord& last = r.minutes.back();
-  d["minutes_to_single_cluster"] = r.minutes_to_single_cluster ? py::object(py::int_(*r.minutes_to_single_cluster))
-                                                               : py::object(py::none());
-  d["minutes_recorded"] = last.minute;
-  d["final_clusters"] = last.clusters;
-  d["final_largest_cluster"] = last.largest_cluster;
-  d["pickups"] = r.counters.pickups;
-  d["drops"] = r.counters.drops;
-  d["wall_contacts"] = r.counters.wall_contacts;
-  d["robot_contacts"] = r.counters.robot_contacts;
-  d["steps"] = r.steps;
-  return d;
-}
+// run.json's outcome fields (stigmergy run --out), in its order, as a dict.
+py::dict outcome_dict(const RunRecord& r) { return to_python(outcome_json(r)); }
 
 std::unique_ptr<Simulation> make_simulation(const Scenario* scenario, const py::object& controller,
                                             const py::object& robots, const py::object& seed, std::uint64_t run,
@@ -150,7 +138,7 @@ Outcome run(Simulation& sim, const py::object& max_minutes) {
     }
   }
   if (failed) raise_pending_error(sim);
-  return Outcome{result, minutes_frame(result.minutes)};
+  return Outcome{run_record(result), result.simulated_s, minutes_frame(result.minutes)};
 }
 
 std::unique_ptr<Simulation> copy_of(Simulation& sim) {
@@ -277,20 +265,14 @@ py::object run_many_frame(const Scenario& base, const py::object& controllers, c
   py::dict frame;
   const auto n = static_cast<py::ssize_t>(scenarios.size());
   py::list controller_col, robots_col, seed_col;
-  std::vector<py::list> fields;
-  std::vector<std::string> field_names;
+  std::vector<py::list> fields(outcome_fields().size());
   for (py::ssize_t k = 0; k < n; ++k) {
     const Scenario& s = scenarios[k];
     const RunResult& r = many.runs[k];
     controller_col.append(s.controller);
     robots_col.append(s.robots.count);
     seed_col.append(s.seed);
-    const py::dict d = outcome_fields(r);
-    if (fields.empty())
-      for (const auto& [key, value] : d) {
-        field_names.push_back(key.cast<std::string>());
-        fields.emplace_back();
-      }
+    const py::dict d = outcome_dict(run_record(r));
     std::size_t f = 0;
     for (const auto& [key, value] : d) fields[f++].append(value);
     if (with_minutes)
@@ -301,16 +283,13 @@ py::object run_many_frame(const Scenario& base, const py::object& controllers, c
   frame["controller"] = controller_col;
   frame["robots"] = robots_col;
   frame["seed"] = seed_col;
-  if (field_names.empty()) field_names = {"minutes_to_single_cluster", "minutes_recorded", "final_clusters",
-                                          "final_largest_cluster", "pickups", "drops", "wall_contacts",
-                                          "robot_contacts", "steps"};
-  for (std::size_t f = 0; f < field_names.size(); ++f) {
-    py::list values = f < fields.size() ? fields[f] : py::list();
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const std::string name = outcome_fields()[f].name;
     // Censored runs have no minute to one cluster: a nullable integer column, <NA> for them.
-    if (field_names[f] == "minutes_to_single_cluster")
-      frame[py::str(field_names[f])] = pd.attr("array")(values, py::arg("dtype") = "Int64");
+    if (name == "minutes_to_single_cluster")
+      frame[py::str(name)] = pd.attr("array")(fields[f], py::arg("dtype") = "Int64");
     else
-      frame[py::str(field_names[f])] = values;
+      frame[py::str(name)] = fields[f];
   }
   py::object runs = pd.attr("DataFrame")(frame);
   if (!with_minutes) return runs;
@@ -323,43 +302,30 @@ py::object run_many_frame(const Scenario& base, const py::object& controllers, c
 }  // namespace
 
 void bind_simulation(py::module_& m) {
-  py::class_<Outcome>(m, "Outcome", R"doc(
+  py::class_<Outcome> outcome(m, "Outcome", R"doc(
 What sim.run() returns: run.json's outcome fields (stigmergy run --out), and `minutes`, the per-minute
 records of this call as a pandas DataFrame with minutes.csv's columns (minute, clusters, largest_cluster).
 minutes_to_single_cluster is None for a run censored at the cap. Counters and steps count from time 0.
-)doc")
-      .def_property_readonly("minutes", [](const Outcome& o) { return o.minutes; },
-                             "minutes.csv of this call: a DataFrame of minute, clusters, largest_cluster.")
-      .def_property_readonly("minutes_to_single_cluster",
-                             [](const Outcome& o) { return o.result.minutes_to_single_cluster; },
-                             "The minute all pucks first formed one cluster; None when censored at the cap.")
-      .def_property_readonly("minutes_recorded", [](const Outcome& o) { return o.result.minutes.back().minute; },
-                             "The last minute recorded.")
-      .def_property_readonly("final_clusters", [](const Outcome& o) { return o.result.minutes.back().clusters; },
-                             "Clusters at the last record.")
-      .def_property_readonly("final_largest_cluster",
-                             [](const Outcome& o) { return o.result.minutes.back().largest_cluster; },
-                             "The largest cluster at the last record.")
-      .def_property_readonly("pickups", [](const Outcome& o) { return o.result.counters.pickups; },
-                             "Pucks taken (Rule 1), since time 0.")
-      .def_property_readonly("drops", [](const Outcome& o) { return o.result.counters.drops; },
-                             "Pucks dropped (Rule 2), since time 0.")
-      .def_property_readonly("wall_contacts", [](const Outcome& o) { return o.result.counters.wall_contacts; },
-                             "Steps in which a robot touched a wall, summed over robots.")
-      .def_property_readonly("robot_contacts", [](const Outcome& o) { return o.result.counters.robot_contacts; },
-                             "Robot-robot contacts resolved.")
-      .def_property_readonly("steps", [](const Outcome& o) { return o.result.steps; }, "Physics steps since time 0.")
-      .def_property_readonly("simulated_s", [](const Outcome& o) { return o.result.simulated_s; },
+)doc");
+  outcome.def_property_readonly("minutes", [](const Outcome& o) { return o.minutes; },
+                                "minutes.csv of this call: a DataFrame of minute, clusters, largest_cluster.");
+  // run.json's outcome fields, each a property, from the run record's one list.
+  for (const OutcomeField& f : outcome_fields()) {
+    const std::string name = f.name;
+    outcome.def_property_readonly(
+        f.name, [name](const Outcome& o) { return to_python(outcome_json(o.record).at(name)); }, f.meaning);
+  }
+  outcome
+      .def_property_readonly("simulated_s", [](const Outcome& o) { return o.simulated_s; },
                              "Simulated seconds since time 0.")
       .def(
-          "to_dict", [](const Outcome& o) { return outcome_fields(o.result); },
-          "run.json's outcome fields, in its order.")
+          "to_dict", [](const Outcome& o) { return outcome_dict(o.record); }, "run.json's outcome fields, in its order.")
       .def("__repr__", [](const Outcome& o) {
-        const MinuteRecord& last = o.result.minutes.back();
+        const RunRecord& r = o.record;
         return fmt::format("Outcome(minutes_to_single_cluster={}, minutes_recorded={}, final_clusters={}, pickups={})",
-                           o.result.minutes_to_single_cluster ? std::to_string(*o.result.minutes_to_single_cluster)
-                                                              : std::string("None"),
-                           last.minute, last.clusters, o.result.counters.pickups);
+                           r.minutes_to_single_cluster ? std::to_string(*r.minutes_to_single_cluster)
+                                                       : std::string("None"),
+                           r.minutes_recorded, r.final_clusters, r.counters.pickups);
       });
 
   py::class_<Clusters>(m, "Clusters", R"doc(

@@ -38,6 +38,20 @@ def test_run_is_the_command_lines_run(tmp_path, controller, robots, seed):
     assert ours == run_json["scenario"]
 
 
+def test_outcome_has_run_jsons_fields(tmp_path):
+    """The outcome is the run record of run.json: the same fields in the same order (run.json has the run's
+    setting first), each a property too, and run_many's columns after the setting."""
+    _, _, run_json = cli_run_dir(tmp_path, "--controller", "rules", "--seed", 5, "--max-minutes", 3)
+    setting = ["scenario", "controller", "robots", "seed"]
+    assert list(run_json)[:len(setting)] == setting
+    outcome = stigmergy.Simulation(controller="rules", seed=5).run(max_minutes=3)
+    assert list(outcome.to_dict()) == list(run_json)[len(setting):]
+    assert outcome.to_dict() == {k: run_json[k] for k in list(run_json)[len(setting):]}
+    assert {k: getattr(outcome, k) for k in outcome.to_dict()} == outcome.to_dict()
+    runs = stigmergy.run_many(stigmergy.Scenario.paper(), "rules", seeds=[5], max_minutes=3)
+    assert list(runs.columns) == list(run_json)[1:]
+
+
 def test_a_run_to_one_cluster_stops_there(tmp_path):
     minutes_csv, _, run_json = cli_run_dir(tmp_path, "--controller", "immune", "--seed", 4)
     assert run_json["minutes_to_single_cluster"] is not None

@@ -17,6 +17,7 @@
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/render.hpp"
+#include "stigmergy/run_record.hpp"
 
 namespace stigmergy {
 
@@ -338,9 +339,9 @@ std::string run_report(const fs::path& dir) {
     body += fmt::format("<tr><th>{}</th><td class=\"num\">{}</td></tr>\n", escape(key), escape(value));
   };
   row("outcome", outcome);
-  for (const char* key :
-       {"controller", "robots", "seed", "minutes_to_single_cluster", "minutes_recorded", "final_clusters",
-        "final_largest_cluster", "pickups", "drops", "wall_contacts", "robot_contacts", "steps"})
+  std::vector<std::string> keys{"controller", "robots", "seed"};
+  for (const OutcomeField& f : outcome_fields()) keys.emplace_back(f.name);
+  for (const std::string& key : keys)
     if (run.contains(key))
       row(key, run[key].is_string() ? run[key].get<std::string>()
                : run[key].is_null() ? std::string("not reached (censored)")

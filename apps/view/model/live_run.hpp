@@ -64,6 +64,8 @@ class LiveRun {
   // Stepping stops where run_experiment stops: one cluster of all pucks, or the cap.
   bool finished() const { return finished_; }
   std::optional<int> minutes_to_single_cluster() const { return single_cluster_minute_; }
+  // The run so far as run_experiment would have returned it (run.json's record is built from it).
+  RunResult result() const { return {minutes_, single_cluster_minute_, w_.counters, w_.step, w_.time_s}; }
   bool edited() const { return !edits_.empty(); }
   const std::vector<Edit>& edits() const { return edits_; }
   // The first minute recorded after the first edit (every later record is of an edited run), or -1.

@@ -1,10 +1,9 @@
 #include "view/model/view_output.hpp"
 
-#include <filesystem>
-
 #include <fmt/format.h>
 
 #include "stigmergy/outputs.hpp"
+#include "stigmergy/run_record.hpp"
 
 namespace stigmergy::view {
 
@@ -19,26 +18,8 @@ std::string view_minutes_csv(const LiveRun& run) {
 }
 
 void write_view_output(const LiveRun& run, StagedOutput& staged) {
-  namespace fs = std::filesystem;
-  const fs::path dir(staged.dir());
-  const Scenario& s = run.scenario();
-  const World& w = run.world();
-  const MinuteRecord& last = run.minutes().back();
-  nlohmann::ordered_json j;
-  j["scenario"] = to_json(s);
-  j["controller"] = s.controller;
-  j["robots"] = s.robots.count;
-  j["seed"] = s.seed;
-  j["minutes_to_single_cluster"] =
-      run.minutes_to_single_cluster() ? nlohmann::ordered_json(*run.minutes_to_single_cluster()) : nullptr;
-  j["minutes_recorded"] = last.minute;
-  j["final_clusters"] = last.clusters;
-  j["final_largest_cluster"] = last.largest_cluster;
-  j["pickups"] = w.counters.pickups;
-  j["drops"] = w.counters.drops;
-  j["wall_contacts"] = w.counters.wall_contacts;
-  j["robot_contacts"] = w.counters.robot_contacts;
-  j["steps"] = w.step;
+  // `stigmergy run`'s run.json, and what only the viewer knows.
+  nlohmann::ordered_json j = run_json(run.scenario(), run_record(run.result()));
   j["written_by"] = "stigmergy view";
   j["finished"] = run.finished();
   j["edited"] = run.edited();
@@ -47,14 +28,15 @@ void write_view_output(const LiveRun& run, StagedOutput& staged) {
     edits.push_back({{"time_s", e.time_s}, {"step", e.step}, {"what", e.robot ? "robot" : "puck"}, {"index", e.index},
                      {"x_m", e.x_m}, {"y_m", e.y_m}});
   j["edits"] = std::move(edits);
-  write_file_atomic((dir / "minutes.csv").string(), view_minutes_csv(run));
-  write_file_atomic((dir / "pucks.csv").string(), run.pucks_csv());
-  write_file_atomic((dir / "robots.csv").string(), run.robots_csv());
+  RunFiles files;
+  files.minutes_csv = view_minutes_csv(run);
+  files.pucks_csv = run.pucks_csv();
+  files.robots_csv = run.robots_csv();
   if (run.trajectory_steps() > 0) {
-    write_file_atomic((dir / "trajectory.csv").string(), run.replay().trajectory_csv());
-    write_file_atomic((dir / "puck_events.csv").string(), run.replay().puck_events_csv());
+    files.trajectory_csv = run.replay().trajectory_csv();
+    files.puck_events_csv = run.replay().puck_events_csv();
   }
-  write_file_atomic((dir / "run.json").string(), j.dump(2) + "\n");
+  write_run_files(staged.dir(), j, files);
   // A report.html or snapshots of an earlier run in DIR belong to that run: `stigmergy plot DIR` redraws.
   staged.commit([](const std::string& name) {
     return name == "report.html" || name.rfind("snapshot-", 0) == 0 || name.rfind("curves.", 0) == 0;
