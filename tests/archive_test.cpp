@@ -1,13 +1,12 @@
 // Copies and saved state (what Python's Simulation.copy() and pickle stand on): a copied or a saved and
 // restored world continues bit for bit as the original, for every controller and at awkward moments (in a
 // back-up, mid-turn, holding a puck); corrupt bytes are refused as bad input, never a crash.
-#include <cairo.h>
-
 #include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "png_pixels.hpp"
 #include "stigmergy/archive.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/experiment.hpp"
@@ -230,34 +229,18 @@ TEST(SnapshotPixels, AreThePixelsOfThePng) {
   style.width_px = 300;
   const SnapshotPixels px = render_snapshot_pixels(s, w, 0, style);
   const std::string png = render_snapshot(s, w, 0, ImageFormat::kPng, style);
-  struct Source {
-    const std::string* bytes;
-    std::size_t at = 0;
-  } src{&png};
-  cairo_surface_t* surface = cairo_image_surface_create_from_png_stream(
-      [](void* closure, unsigned char* data, unsigned int length) {
-        auto* c = static_cast<Source*>(closure);
-        if (c->at + length > c->bytes->size()) return CAIRO_STATUS_READ_ERROR;
-        std::memcpy(data, c->bytes->data() + c->at, length);
-        c->at += length;
-        return CAIRO_STATUS_SUCCESS;
-      },
-      &src);
-  ASSERT_EQ(cairo_surface_status(surface), CAIRO_STATUS_SUCCESS);
-  ASSERT_EQ(cairo_image_surface_get_width(surface), px.width);
-  ASSERT_EQ(cairo_image_surface_get_height(surface), px.height);
+  const testing::Png decoded(png);
+  ASSERT_TRUE(decoded.ok());
+  ASSERT_EQ(decoded.width(), px.width);
+  ASSERT_EQ(decoded.height(), px.height);
   ASSERT_EQ(px.rgba.size(), static_cast<std::size_t>(px.width * px.height * 4));
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
   int different = 0;
   for (int y = 0; y < px.height; ++y)
     for (int x = 0; x < px.width; ++x) {
-      std::uint32_t word;
-      std::memcpy(&word, data + y * stride + 4 * x, 4);
+      const Rgb c = decoded.at(x, y);
       const std::uint8_t* p = &px.rgba[(static_cast<std::size_t>(y) * px.width + x) * 4];
-      different += p[0] != ((word >> 16) & 0xff) || p[1] != ((word >> 8) & 0xff) || p[2] != (word & 0xff) || p[3] != 255;
+      different += p[0] != c.r || p[1] != c.g || p[2] != c.b || p[3] != 255;
     }
-  cairo_surface_destroy(surface);
   EXPECT_EQ(different, 0);
 }
 

@@ -1,12 +1,10 @@
 // Snapshots: a hand-made world drawn and read back pixel by pixel.
-#include <cairo.h>
-
 #include <cmath>
-#include <cstring>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "png_pixels.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/render.hpp"
 #include "test_world.hpp"
@@ -16,6 +14,7 @@ namespace {
 
 using testing::hand_made;
 using testing::HandMade;
+using testing::Png;
 
 // Robot 1 at the lower left facing +x; robot 2 at the upper right facing +y, holding puck 6. Pucks 0-2 are a
 // cluster of three (largest: first colour), 3 and 4 lie on one another (a stack, the second colour), 5 alone.
@@ -26,42 +25,6 @@ HandMade scene() {
   testing::hold_puck(h.world, 1, 6);
   return h;
 }
-
-struct Png {
-  cairo_surface_t* surface = nullptr;
-  explicit Png(const std::string& bytes) {
-    struct Reader {
-      const std::string* bytes;
-      std::size_t at = 0;
-    } reader{&bytes};
-    surface = cairo_image_surface_create_from_png_stream(
-        [](void* closure, unsigned char* data, unsigned int length) {
-          auto* r = static_cast<Reader*>(closure);
-          if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
-          std::memcpy(data, r->bytes->data() + r->at, length);
-          r->at += length;
-          return CAIRO_STATUS_SUCCESS;
-        },
-        &reader);
-  }
-  ~Png() { cairo_surface_destroy(surface); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  bool ok() const { return cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(surface); }
-  int height() const { return cairo_image_surface_get_height(surface); }
-  Rgb at(double x, double y) const {
-    cairo_surface_flush(surface);
-    const unsigned char* data = cairo_image_surface_get_data(surface);
-    const int stride = cairo_image_surface_get_stride(surface);
-    const int px = static_cast<int>(std::floor(x)), py = static_cast<int>(std::floor(y));
-    // Cairo's RGB24 and ARGB32 pixels are native-endian 32-bit words 0xAARRGGBB.
-    std::uint32_t word;
-    std::memcpy(&word, data + py * stride + px * 4, 4);
-    return {static_cast<std::uint8_t>(word >> 16), static_cast<std::uint8_t>(word >> 8),
-            static_cast<std::uint8_t>(word)};
-  }
-};
 
 ::testing::AssertionResult same(Rgb got, Rgb want) {
   if (got == want) return ::testing::AssertionSuccess();

@@ -302,12 +302,12 @@ TEST(ViewScene, ColoursAndStacksAsTheSnapshots) {
   EXPECT_EQ(scene.stacks[0].count, 2);
   EXPECT_EQ(scene.stacks[0].top, 4);
   for (const view::PuckDraw& d : scene.floor) EXPECT_EQ(d.lift, d.puck == 4 ? 1 : 0) << d.puck;
-  EXPECT_EQ(view::puck_colour(-1), kSingletonColour);
-  EXPECT_EQ(view::puck_colour(0), kClusterColours[0]);
+  EXPECT_EQ(cluster_colour(-1), kSingletonColour);
+  EXPECT_EQ(cluster_colour(0), kClusterColours[0]);
   EXPECT_EQ(scene.count.clusters, 3);
   EXPECT_EQ(scene.count.largest, 3);
   // The halo: 16% of the colour over the floor.
-  const Rgb halo = view::halo_colour(0);
+  const Rgb halo = halo_colour(0);
   EXPECT_EQ(halo.r, static_cast<std::uint8_t>(std::lround(0.84 * 245 + 0.16 * 31)));
 }
 

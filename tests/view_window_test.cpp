@@ -3,11 +3,10 @@
 // colours, the inspector shows the selected immune robot's winner, one decision is one decision period, an
 // unedited viewed run writes `stigmergy run`'s files, an edited one says so, and a replay shows the recorded
 // poses at a chosen time.
-#include <cairo.h>
-
+#include <array>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -15,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "png_pixels.hpp"
 #include "render/csv.hpp"
 #include "stigmergy/clusters.hpp"
 #include "stigmergy/render.hpp"
@@ -30,30 +30,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CliResult;
+using testing::Png;
+using testing::str;
 using testing::read_file;
 using testing::run_cli;
 using testing::write_file;
-
-struct Png {
-  cairo_surface_t* surface = nullptr;
-  explicit Png(const fs::path& path) : surface(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(surface); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  bool ok() const { return cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(surface); }
-  int height() const { return cairo_image_surface_get_height(surface); }
-  Rgb at(double x, double y) const {
-    const unsigned char* data = cairo_image_surface_get_data(surface);
-    const int stride = cairo_image_surface_get_stride(surface);
-    const int px = static_cast<int>(std::floor(x)), py = static_cast<int>(std::floor(y));
-    std::uint32_t word;
-    std::memcpy(&word, data + py * stride + px * 4, 4);
-    return {static_cast<std::uint8_t>(word >> 16), static_cast<std::uint8_t>(word >> 8), static_cast<std::uint8_t>(word)};
-  }
-};
-
-std::string str(Rgb c) { return fmt::format("({}, {}, {})", c.r, c.g, c.b); }
 
 // Where the viewer put a world point, from the state it wrote beside the screenshot.
 struct Placement {
@@ -64,31 +45,39 @@ struct Placement {
   double y(double y_m) const { return y0 - y_m * ppm; }
 };
 
+// A picture's pixel at an arena point: the viewer's screenshot placed by the state beside it, or a snapshot.
+using PixelAt = std::function<Rgb(double x_m, double y_m)>;
+PixelAt viewer_pixels(const Png& png, const nlohmann::json& state) {
+  return [&png, at = Placement(state)](double x_m, double y_m) { return png.at(at.x(x_m), at.y(y_m)); };
+}
+PixelAt snapshot_pixels(const Png& png, const SnapshotFrame& f) {
+  return [&png, f](double x_m, double y_m) { return png.at(f.x_px(x_m), f.y_px(y_m)); };
+}
+
 // Every robot's centre has the body's colour; every floor puck that nothing covers (no robot or gripper over
 // it, no other puck on it) its cluster's colour, and a held puck the singletons' grey. Returns how many pucks
 // were checked.
-int expect_world_pixels(const Png& png, const nlohmann::json& state, const Scenario& s, const World& w) {
-  const Placement at(state);
+int expect_world_pixels(const PixelAt& at, double px_per_m, const Scenario& s, const World& w) {
   view::PuckScene scene;
   view::build_puck_scene(s, w, scene);
   for (std::size_t i = 0; i < w.robots.size(); ++i)
-    EXPECT_EQ(png.at(at.x(w.robots[i].x_m), at.y(w.robots[i].y_m)), kRobotColour)
-        << "robot " << i << " at pixel " << at.x(w.robots[i].x_m) << ", " << at.y(w.robots[i].y_m);
+    EXPECT_EQ(at(w.robots[i].x_m, w.robots[i].y_m), kRobotColour)
+        << "robot " << i << " at " << w.robots[i].x_m << ", " << w.robots[i].y_m << " m";
   int checked = 0;
-  const double covered = s.robots.radius_m + 2.0 * s.pucks.radius_m + 6.0 / at.ppm;
+  const double covered = s.robots.radius_m + 2.0 * s.pucks.radius_m + 6.0 / px_per_m;
   for (int p = 0; p < s.pucks.count; ++p) {
     bool hidden = false;
     for (const Robot& r : w.robots) hidden = hidden || std::hypot(r.x_m - w.puck_x[p], r.y_m - w.puck_y[p]) < covered;
     if (w.puck_holder[p] == kFloor) {
       for (int q = 0; q < s.pucks.count; ++q)
         hidden = hidden || (q != p && std::hypot(w.puck_x[q] - w.puck_x[p], w.puck_y[q] - w.puck_y[p]) <
-                                          1.1 * s.pucks.radius_m + 3.0 / at.ppm);
+                                          1.1 * s.pucks.radius_m + 3.0 / px_per_m);
       if (hidden) continue;
-      EXPECT_EQ(str(png.at(at.x(w.puck_x[p]), at.y(w.puck_y[p]))), str(view::puck_colour(scene.colour[p])))
+      EXPECT_EQ(str(at(w.puck_x[p], w.puck_y[p])), str(cluster_colour(scene.colour[p])))
           << "puck " << p << " (colour index " << scene.colour[p] << ")";
       ++checked;
     } else {
-      EXPECT_EQ(str(png.at(at.x(w.puck_x[p]), at.y(w.puck_y[p]))), str(kSingletonColour)) << "held puck " << p;
+      EXPECT_EQ(str(at(w.puck_x[p], w.puck_y[p])), str(kSingletonColour)) << "held puck " << p;
     }
   }
   return checked;
@@ -152,13 +141,59 @@ TEST_F(ViewWindow, RobotsAndPucksHaveTheirColoursWhereTheWorldPutsThem) {
     ASSERT_TRUE(png.ok());
     EXPECT_EQ(png.width(), 1280);
     EXPECT_EQ(png.height(), 800);
-    EXPECT_GE(expect_world_pixels(png, st, live.scenario(), live.world()), 25) << name;
+    EXPECT_GE(expect_world_pixels(viewer_pixels(png, st), Placement(st).ppm, live.scenario(), live.world()), 25)
+        << name;
     EXPECT_EQ(st["clusters"], count_clusters(live.scenario(), live.world()).clusters);
     // The walls around the floor, as in the snapshots.
     const Placement at(st);
     EXPECT_EQ(str(png.at(at.x(0.0) - 2.0, at.y(0.45))), str(Rgb{47, 47, 47}));
     EXPECT_EQ(str(png.at(at.x(0.45), at.y(0.9) - 2.0)), str(Rgb{47, 47, 47}));
   }
+}
+
+// The viewer and the snapshots take their colours from one place, the scene style (stigmergy/scene_style.hpp):
+// the same world drawn by both has at every robot, puck, wall and some bare floor the same pixel, the palette's.
+TEST_F(ViewWindow, DrawsWithTheSnapshotsSceneStyle) {
+  const CliResult r = view({"--controller", "rules", "--seed", "3"}, "step 1500\nscreenshot a\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  view::LiveRun live(paper("rules", 3), false, 0);
+  std::vector<std::array<double, 2>> path;  // where the viewer's trails go
+  for (int k = 0; k < 1500; ++k) {
+    live.advance_steps(1);
+    for (const Robot& robot : live.world().robots) path.push_back({robot.x_m, robot.y_m});
+  }
+  const Scenario& s = live.scenario();
+  const World& w = live.world();
+  const Png viewed(shot("a"));
+  const nlohmann::json st = state("a");
+  const SnapshotFrame frame = snapshot_frame(s);
+  const Png snapped(render_snapshot(s, w, 0, ImageFormat::kPng));
+  ASSERT_TRUE(viewed.ok() && snapped.ok());
+  const PixelAt in_view = viewer_pixels(viewed, st), in_snapshot = snapshot_pixels(snapped, frame);
+  EXPECT_GE(expect_world_pixels(in_view, Placement(st).ppm, s, w), 25);
+  EXPECT_GE(expect_world_pixels(in_snapshot, frame.px_per_m, s, w), 25);
+  // The walls, two pixels outside the floor, in both.
+  const double two_view_px = 2.0 / Placement(st).ppm, two_snapshot_px = 2.0 / frame.px_per_m;
+  EXPECT_EQ(str(in_view(-two_view_px, 0.45)), str(kWallColour));
+  EXPECT_EQ(str(in_snapshot(-two_snapshot_px, 0.45)), str(kWallColour));
+  EXPECT_EQ(str(in_view(0.45, s.arena.height_m + two_view_px)), str(kWallColour));
+  EXPECT_EQ(str(in_snapshot(0.45, s.arena.height_m + two_snapshot_px)), str(kWallColour));
+  // Bare floor: the first point of a grid away from every puck's halo and every robot's path.
+  const double clear_of_pucks = 0.5 * s.measure.cluster_distance_m + s.pucks.radius_m + 0.01;
+  const double clear_of_paths = s.robots.radius_m + 0.05;
+  int floor_points = 0;
+  for (double x = 0.05; x < s.arena.width_m && floor_points < 3; x += 0.05)
+    for (double y = 0.05; y < s.arena.height_m && floor_points < 3; y += 0.05) {
+      bool clear = true;
+      for (int p = 0; p < s.pucks.count; ++p)
+        clear = clear && std::hypot(w.puck_x[p] - x, w.puck_y[p] - y) > clear_of_pucks;
+      for (const auto& [px, py] : path) clear = clear && std::hypot(px - x, py - y) > clear_of_paths;
+      if (!clear) continue;
+      EXPECT_EQ(str(in_view(x, y)), str(kFloorColour)) << x << ", " << y;
+      EXPECT_EQ(str(in_snapshot(x, y)), str(kFloorColour)) << x << ", " << y;
+      ++floor_points;
+    }
+  EXPECT_EQ(floor_points, 3);
 }
 
 TEST_F(ViewWindow, TheSelectedImmuneRobotShowsItsWinner) {
@@ -326,7 +361,7 @@ TEST_F(ViewWindow, AReplayShowsTheRecordedPosesAtAChosenTime) {
   const view::Recording rec(dir.string());
   World w;
   rec.world_at(rec.frame_at(73.0), w);
-  EXPECT_GE(expect_world_pixels(png, state("r"), rec.scenario(), w), 25);
+  EXPECT_GE(expect_world_pixels(viewer_pixels(png, state("r")), Placement(state("r")).ppm, rec.scenario(), w), 25);
 }
 
 TEST_F(ViewWindow, AWindowNeedsADisplay) {

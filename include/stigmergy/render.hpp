@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "stigmergy/scene_style.hpp"  // the palette and colouring the snapshots share with the viewer
 #include "stigmergy/world.hpp"
 
 namespace stigmergy {
@@ -60,23 +61,6 @@ int snapshot_width_px(const Scenario& s, const SnapshotStyle& style = {});
 
 // "snapshot-06.png": the minute zero-padded to two digits (more when needed), so that files sort by time.
 std::string snapshot_file_name(int minute, ImageFormat format);
-
-// The colours a snapshot uses, exposed for tests that read pixels back.
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-  bool operator==(const Rgb&) const = default;
-};
-inline constexpr Rgb kFloorColour{245, 244, 239};
-inline constexpr Rgb kSingletonColour{176, 176, 176};  // a puck alone (held pucks too: SPEC 6)
-inline constexpr Rgb kRobotColour{201, 211, 223};
-// Clusters of two or more pucks by size, largest first (the largest cluster is always the first colour);
-// the palette repeats beyond its end. Tableau 10 without its grey, which singletons use.
-inline constexpr Rgb kClusterColours[] = {{31, 119, 180},  {255, 127, 14},  {44, 160, 44},
-                                          {214, 39, 40},   {148, 103, 189}, {140, 86, 75},
-                                          {227, 119, 194}, {188, 189, 34},  {23, 190, 207}};
-
-// Per puck: its colour index into kClusterColours, or -1 for a singleton (alone or held).
-std::vector<int> cluster_colour_index(const Scenario& s, const World& w);
 
 // ---- The replay record (report.html) ----
 

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <memory>
 #include <numbers>
-#include <numeric>
 
 #include <fmt/format.h>
 
@@ -18,6 +17,7 @@
 #include "stigmergy/clusters.hpp"
 #include "stigmergy/error.hpp"
 #include "stigmergy/render.hpp"
+#include "stigmergy/scene_style.hpp"
 #include "stigmergy/sensors.hpp"
 
 // Fontconfig, which Cairo's text goes through, loses a few hundred bytes of its configuration for good (a
@@ -50,26 +50,8 @@ constexpr int kAutoMaxWidthPx = 4000;
 // Below this radius in pixels a robot is drawn as a disc with its heading, without gripper or number, and
 // the pucks without outline, coloured by the size of their cluster (a swarm: thousands of clusters).
 constexpr double kSwarmRobotPx = 6.0;
-// Cluster sizes of the swarm drawing's colours (with 1: single pucks, grey).
-constexpr int kSwarmClassLow[] = {2, 5, 10, 25, 100};
-constexpr Rgb kSwarmClassColours[] = {{158, 202, 225}, {66, 146, 198}, {8, 81, 156}, {253, 141, 60}, {189, 0, 38}};
-constexpr Rgb kWallColour{47, 47, 47};
-constexpr Rgb kInk{40, 44, 52};
-constexpr Rgb kRobotOutline{43, 52, 64};
-constexpr Rgb kGripperColour{61, 70, 80};
-constexpr Rgb kSingletonOutline{107, 107, 107};
-constexpr Rgb kIrIdle{70, 130, 180};
-constexpr Rgb kIrSeeing{214, 39, 40};
-constexpr Rgb kConcentrationColour{120, 100, 60};
-// Pucks closer than this fraction of a radius would hide each other: draw them as a stack.
-constexpr double kStackFraction = 0.5;
-
 void set_rgb(cairo_t* cr, Rgb c, double alpha = 1.0) {
   cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, alpha);
-}
-
-Rgb darker(Rgb c, double f) {
-  return {static_cast<std::uint8_t>(c.r * f), static_cast<std::uint8_t>(c.g * f), static_cast<std::uint8_t>(c.b * f)};
 }
 
 // The page geometry: metres to device units (pixels for PNG, points for SVG/PDF).
@@ -117,29 +99,12 @@ void wedge(cairo_t* cr, double x, double y, double radius, double a0, double a1)
   cairo_close_path(cr);
 }
 
-// Groups of floor pucks that lie almost on one another, each group's members in index order.
+// Groups of floor pucks that lie almost on one another (puck_stacks), each group's members in index order.
 std::vector<std::vector<int>> stacks_of(const Scenario& s, const World& w) {
-  const int n = static_cast<int>(w.puck_x.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  const double near = kStackFraction * s.pucks.radius_m;
-  for (int p = 0; p < n; ++p) {
-    if (w.puck_holder[p] != kFloor) continue;
-    w.puck_grid.for_each_near(w.puck_x[p], w.puck_y[p], near, [&](int q) {
-      if (q > p && std::hypot(w.puck_x[q] - w.puck_x[p], w.puck_y[q] - w.puck_y[p]) < near) {
-        const int a = find(p), b = find(q);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-      }
-      return true;
-    });
-  }
-  std::vector<std::vector<int>> groups(n);
-  for (int p = 0; p < n; ++p)
-    if (w.puck_holder[p] == kFloor) groups[find(p)].push_back(p);
+  const std::vector<int> root = puck_stacks(s, w).root;
+  std::vector<std::vector<int>> groups(root.size());
+  for (std::size_t p = 0; p < root.size(); ++p)
+    if (root[p] >= 0) groups[root[p]].push_back(static_cast<int>(p));
   std::erase_if(groups, [](const std::vector<int>& g) { return g.empty(); });
   return groups;
 }
@@ -149,12 +114,10 @@ void draw_puck(cairo_t* cr, double x, double y, double r, Rgb fill, double line)
   cairo_arc(cr, x, y, r, 0.0, 2.0 * std::numbers::pi);
   set_rgb(cr, fill);
   cairo_fill_preserve(cr);
-  set_rgb(cr, fill == kSingletonColour ? kSingletonOutline : darker(fill, 0.62));
+  set_rgb(cr, puck_outline(fill));
   cairo_set_line_width(cr, line);
   cairo_stroke(cr);
 }
-
-Rgb colour_of(int index) { return index < 0 ? kSingletonColour : kClusterColours[index % std::size(kClusterColours)]; }
 
 // The swarm drawing's colour class of a cluster of `size` pucks: -1 for a single puck.
 int swarm_class(int size) {
@@ -204,14 +167,14 @@ void draw_concentration_sectors(cairo_t* cr, const Scenario& s, const World& w, 
   }
   cairo_restore(cr);
   // N_i (pucks counted, eq. 1) just outside the IR reach, on each sector's centre line.
-  const double label_r = w.derived.ir_reach_m + 0.03;
+  const double label_r = w.derived.ir_reach_m + kConcentrationLabelBeyondM;
   for (int k = 0; k < kSectors; ++k) {
     const double c = r.theta_rad + s.sensors.sector_centres_deg[k] * kDegToRad;
     double x = r.x_m + label_r * std::cos(c), y = r.y_m + label_r * std::sin(c);
     if (x < 0.0 || y < 0.0 || x > s.arena.width_m || y > s.arena.height_m) continue;
     cairo_user_to_device(cr, &x, &y);
     text_at(cr, x, y, fmt::format("{}", std::lround(D[k] * s.pucks.count)), 10.0 * page.unit,
-            darker(kConcentrationColour, 0.8));
+            kConcentrationLabel);
   }
 }
 
@@ -246,8 +209,8 @@ void draw_robot(cairo_t* cr, const Scenario& s, const World& w, int i, const Pag
   cairo_set_line_width(cr, 1.6 * px);
   cairo_stroke(cr);
   // Heading: from off the centre to the rim, so that the centre keeps the body's colour.
-  cairo_move_to(cr, 0.3 * R, 0.0);
-  cairo_line_to(cr, 0.92 * R, 0.0);
+  cairo_move_to(cr, kHeadingFrom * R, 0.0);
+  cairo_line_to(cr, kHeadingTo * R, 0.0);
   cairo_set_line_width(cr, 2.2 * px);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_stroke(cr);
@@ -260,7 +223,7 @@ void draw_robot(cairo_t* cr, const Scenario& s, const World& w, int i, const Pag
   cairo_rotate(cr, r.theta_rad);
   const double gx = w.derived.scoop_reach_m;
   // The U-shaped gripper around g, open to the front: two arms joined by a half ring behind the puck.
-  const double half_gap = rp + 0.0025, arm = 0.8 * rp;
+  const double half_gap = rp + kGripperGapM, arm = kGripperArm * rp;
   cairo_move_to(cr, gx + arm, half_gap);
   cairo_line_to(cr, gx, half_gap);
   cairo_arc(cr, gx, 0.0, half_gap, 0.5 * std::numbers::pi, 1.5 * std::numbers::pi);
@@ -272,7 +235,7 @@ void draw_robot(cairo_t* cr, const Scenario& s, const World& w, int i, const Pag
   cairo_stroke(cr);
   cairo_restore(cr);
   // Its number behind the centre, upright.
-  double lx = r.x_m - 0.55 * R * r.cos_theta, ly = r.y_m - 0.55 * R * r.sin_theta;
+  double lx = r.x_m - kNumberBehind * R * r.cos_theta, ly = r.y_m - kNumberBehind * R * r.sin_theta;
   cairo_user_to_device(cr, &lx, &ly);
   text_at(cr, lx, ly, fmt::format("{}", i + 1), std::min(0.42 * R * page.ppm, 13.0 * page.unit), kRobotOutline, 0.5,
           true);
@@ -413,7 +376,7 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
   const std::vector<int> colour = swarm ? swarm_classes(s, w) : cluster_colour_index(s, w);
   const int colours = colour.empty() ? 0 : *std::max_element(colour.begin(), colour.end()) + 1;
   const std::vector<std::vector<int>> groups = by_colour(colour, colours);
-  auto fill_of = [&](int c) { return swarm ? swarm_colour(c) : colour_of(c); };
+  auto fill_of = [&](int c) { return swarm ? swarm_colour(c) : cluster_colour(c); };
   const double halo = 0.5 * s.measure.cluster_distance_m;
   for (int c = 0; c < colours; ++c) {
     cairo_new_path(cr);
@@ -422,7 +385,7 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
       cairo_arc(cr, w.puck_x[p], w.puck_y[p], halo, 0.0, 2.0 * std::numbers::pi);
     }
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    set_rgb(cr, fill_of(c), swarm ? 0.3 : 0.16);
+    set_rgb(cr, fill_of(c), swarm ? kSwarmHaloAlpha : kHaloAlpha);
     cairo_fill(cr);
   }
 
@@ -442,16 +405,16 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
   } else {
     // Floor pucks; a stack is drawn as offset coins with its count, since its pucks would hide one another.
     for (const std::vector<int>& stack : stacks_of(s, w)) {
-      const double step = 2.5 * px;
+      const double step = kStackLiftPx * px;
       for (std::size_t k = 0; k < stack.size(); ++k) {
         const int p = stack[k];
         const double lift = static_cast<double>(k) * step;
-        draw_puck(cr, w.puck_x[p] + lift, w.puck_y[p] + lift, rp, colour_of(colour[p]), 1.0 * px);
+        draw_puck(cr, w.puck_x[p] + lift, w.puck_y[p] + lift, rp, cluster_colour(colour[p]), 1.0 * px);
       }
       if (stack.size() > 1) {
         const int top = stack.back();
         const double lift = static_cast<double>(stack.size() - 1) * step;
-        double x = w.puck_x[top] + lift + 1.05 * rp, y = w.puck_y[top] + lift + 1.05 * rp;
+        double x = w.puck_x[top] + lift + kStackLabelOffset * rp, y = w.puck_y[top] + lift + kStackLabelOffset * rp;
         cairo_user_to_device(cr, &x, &y);
         text_at(cr, x, y, fmt::format("×{}", stack.size()), 11.0 * page.unit, kInk, 0.0, true);
       }
@@ -459,7 +422,7 @@ void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const Snap
   }
 
   // Walls: outside the floor, so that the floor is exactly the arena.
-  const double wall = 4.0 * px;
+  const double wall = kWallPx * px;
   cairo_rectangle(cr, -0.5 * wall, -0.5 * wall, s.arena.width_m + wall, s.arena.height_m + wall);
   set_rgb(cr, kWallColour);
   cairo_set_line_width(cr, wall);
@@ -517,23 +480,6 @@ std::vector<ImageFormat> parse_image_formats(const std::string& list, const std:
 
 std::string snapshot_file_name(int minute, ImageFormat format) {
   return fmt::format("snapshot-{:02}.{}", minute, extension(format));
-}
-
-std::vector<int> cluster_colour_index(const Scenario& s, const World& w) {
-  const std::vector<int> label = cluster_labels(s, w);
-  const int n = static_cast<int>(label.size());
-  const int labels = n == 0 ? 0 : *std::max_element(label.begin(), label.end()) + 1;
-  std::vector<int> size(labels, 0);
-  for (int l : label) ++size[l];
-  // Labels are numbered in order of first puck; the sort is stable, so ties keep that order.
-  std::vector<int> order(labels);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size[a] > size[b]; });
-  std::vector<int> rank(labels, -1);
-  for (int k = 0; k < labels && size[order[k]] > 1; ++k) rank[order[k]] = k;
-  std::vector<int> out(n);
-  for (int p = 0; p < n; ++p) out[p] = rank[label[p]];
-  return out;
 }
 
 int snapshot_width_px(const Scenario& s, const SnapshotStyle& style) {

@@ -16,31 +16,20 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Below these sizes on screen a puck or a robot is drawn bigger, so that a swarm seen whole stays visible.
 constexpr double kMinPuckPx = 0.75;  // at least the pixel the centre is in
 constexpr double kMinRobotPx = 2.0;
-constexpr double kWallPx = 4.0;
 // Pucks up to this radius on screen are drawn by the processor into one image (their halos too): a software
 // rasteriser spends microseconds on every primitive, and 100,000 pucks seen whole are a few pixels each.
 constexpr double kSplatMaxPx = 4.0;
 constexpr double kSplatRobotPx = 6.0;  // and robots up to this radius
 
-// The snapshot's colours that render.hpp does not export (src/render/snapshot.cpp).
-constexpr Rgb kWallColour{47, 47, 47};
-constexpr Rgb kRobotOutline{43, 52, 64};
-constexpr Rgb kGripperColour{61, 70, 80};
-constexpr Rgb kSingletonOutline{107, 107, 107};
-constexpr Rgb kIrIdle{70, 130, 180};
-constexpr Rgb kIrSeeing{214, 39, 40};
-constexpr Rgb kConcentrationColour{120, 100, 60};
+// The viewer's own colours; the rest are the scene style's (stigmergy/scene_style.hpp), the snapshots' too.
 constexpr Rgb kSelectionColour{255, 140, 0};
 constexpr Rgb kGoalColour{44, 160, 44};
-constexpr Rgb kTrailColour{43, 52, 64};
+constexpr Rgb kTrailColour = kRobotOutline;
 
 struct Rgba8 {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
 };
 Rgba8 rgba(Rgb c, double alpha = 1.0) { return {c.r, c.g, c.b, static_cast<std::uint8_t>(std::lround(alpha * 255))}; }
-Rgb darker(Rgb c, double f) {
-  return {static_cast<std::uint8_t>(c.r * f), static_cast<std::uint8_t>(c.g * f), static_cast<std::uint8_t>(c.b * f)};
-}
 
 struct DiscInstance {
   float x, y;
@@ -109,8 +98,8 @@ void main() {
 )";
 
 // A robot in its own frame (x forward, y to the left), as draw_robot in snapshot.cpp: the body with its
-// outline, the heading from 0.3 R to 0.92 R, the held puck at the scoop centre g, and the U-shaped gripper
-// around g open to the front, on top.
+// outline, the heading, the held puck at the scoop centre g, and the U-shaped gripper around g open to the
+// front, on top; its proportions are the scene style's (robot_shape_glsl).
 constexpr const char* kRobotVertex = R"(
 layout(location = 0) in vec2 a_corner;
 layout(location = 1) in vec2 a_centre;
@@ -132,13 +121,13 @@ void main() {
   v_heading = a_heading;
   if (u_points) {
     // One point per robot, a square around its centre wide enough for the gripper in any direction.
-    float reach = gx + 0.8 * rp + m;
+    float reach = gx + kGripperArm * rp + m;
     gl_Position = project(a_centre);
     gl_PointSize = 2.0 * reach * k * u_ppm;
     v_local_m = vec2(0.0);
     return;
   }
-  vec2 lo = vec2(-R - m, -max(R, hg) - m), hi = vec2(gx + 0.8 * rp + m, max(R, hg) + m);
+  vec2 lo = vec2(-R - m, -max(R, hg) - m), hi = vec2(gx + kGripperArm * rp + m, max(R, hg) + m);
   vec2 local = mix(lo, hi, a_corner * 0.5 + 0.5);
   vec2 world = a_centre + k * vec2(a_heading.x * local.x - a_heading.y * local.y,
                                    a_heading.y * local.x + a_heading.x * local.y);
@@ -168,10 +157,10 @@ void main() {
   vec2 p = v_local_m;
   if (u_points) {
     float m = 3.0 / (u_ppm * v_k);
-    vec2 q = (gl_PointCoord * 2.0 - 1.0) * vec2(1.0, -1.0) * (gx + 0.8 * rp + m);  // y up, as the arena
+    vec2 q = (gl_PointCoord * 2.0 - 1.0) * vec2(1.0, -1.0) * (gx + kGripperArm * rp + m);  // y up, as the arena
     p = vec2(v_heading.x * q.x + v_heading.y * q.y, -v_heading.y * q.x + v_heading.x * q.y);
   }
-  float arm = 0.8 * rp;
+  float arm = kGripperArm * rp;
   float du = p.x >= gx ? min(segment(p, vec2(gx, hg), vec2(gx + arm, hg)), segment(p, vec2(gx, -hg), vec2(gx + arm, -hg)))
                        : abs(length(p - vec2(gx, 0.0)) - hg);
   bool holding = mod(v_flags, 2.0) >= 1.0;
@@ -180,7 +169,7 @@ void main() {
   vec3 c;
   if (du <= 1.5 * px) c = u_gripper;
   else if (holding && dp <= rp) c = dp > rp - 1.0 * px ? u_puck_outline : u_puck;
-  else if (segment(p, vec2(0.3 * R, 0.0), vec2(0.92 * R, 0.0)) <= 1.1 * px) c = u_outline;
+  else if (segment(p, vec2(kHeadingFrom * R, 0.0), vec2(kHeadingTo * R, 0.0)) <= 1.1 * px) c = u_outline;
   else if (r <= R - 0.8 * px) c = u_body;
   else if (r <= R + 0.8 * px) c = u_outline;
   else discard;
@@ -284,8 +273,14 @@ GLuint compile(GLenum kind, const std::string& source, const char* name) {
   return shader;
 }
 
+// The scene style's proportions of a robot, as every shader sees them (the processor's drawing reads the same).
+std::string robot_shape_glsl() {
+  return fmt::format("const float kHeadingFrom = {:.6f}, kHeadingTo = {:.6f}, kGripperArm = {:.6f};\n", kHeadingFrom,
+                     kHeadingTo, kGripperArm);
+}
+
 GLuint link(const char* vertex, const char* fragment, const char* name, bool projection) {
-  const std::string header = "#version 330 core\n";
+  const std::string header = "#version 330 core\n" + robot_shape_glsl();
   const GLuint vs = compile(GL_VERTEX_SHADER, header + (projection ? kProjection : "") + vertex, name);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, header + fragment, name);
   const GLuint program = glCreateProgram();
@@ -603,8 +598,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     }
     for (const PuckDraw& d : pucks.floor) {
       if (!visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
-      const Rgb fill = puck_colour(d.colour);
-      const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+      const Rgb fill = cluster_colour(d.colour);
+      const Rgb edge = puck_outline(fill);
       const double lift = kStackLiftPx * d.lift;
       splat(pixels_, iw, ih, view.x_px(w.puck_x[d.puck]) - ox_px + lift, view.y_px(w.puck_y[d.puck]) - oy_px - lift,
             puck_px, packed(fill), packed(edge), puck_px >= 3.0 ? 1.0 : 0.0);
@@ -626,8 +621,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     discs.clear();
     for (const PuckDraw& d : pucks.floor) {
       if (!visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
-      const Rgb fill = puck_colour(d.colour);
-      const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+      const Rgb fill = cluster_colour(d.colour);
+      const Rgb edge = puck_outline(fill);
       discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), rgba(fill),
                        rgba(edge), static_cast<float>(kStackLiftPx * d.lift)});
     }
@@ -669,14 +664,14 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   std::vector<RobotInstance> robots;
   robots.reserve(w.robots.size());
   const double robot_k = std::max(1.0, kMinRobotPx / (s.robots.radius_m * ppm));
-  const double robot_reach = robot_k * (w.derived.scoop_reach_m + 0.8 * rp) + 3.0 * px;
+  const double robot_reach = robot_k * (w.derived.scoop_reach_m + kGripperArm * rp) + 3.0 * px;
   const double robot_px = robot_k * s.robots.radius_m * ppm;
   if (robot_px <= kSplatRobotPx) {
     // Far out: every robot into an image by the processor, its parts as the robot shader draws them.
     const int iw = vw, ih = vh;
     pixels_.assign(static_cast<std::size_t>(iw) * ih, 0u);
     const double scale = robot_k * ppm;  // pixels per metre of the robot's own geometry
-    const double g = w.derived.scoop_reach_m * scale, hg = (rp + 0.0025) * scale, arm = 0.8 * rp * scale;
+    const double g = w.derived.scoop_reach_m * scale, hg = (rp + kGripperGapM) * scale, arm = kGripperArm * rp * scale;
     const std::uint32_t body = packed(kRobotColour), outline = packed(kRobotOutline), grip = packed(kGripperColour);
     auto plot = [&](double x, double y, std::uint32_t c) {
       const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
@@ -689,7 +684,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       // The body's outline band of 1.6 px, thinner on a tiny robot so that its body still shows.
       const double band = std::min(1.6, 0.3 * robot_px);
       splat(pixels_, iw, ih, cx, cy, robot_px + 0.5 * band, body, outline, band);
-      for (double d = 0.3 * robot_px; d <= 0.92 * robot_px; d += 0.5) plot(cx + ux * d, cy + uy * d, outline);
+      for (double d = kHeadingFrom * robot_px; d <= kHeadingTo * robot_px; d += 0.5)
+        plot(cx + ux * d, cy + uy * d, outline);
       const double gx = cx + ux * g, gy = cy + uy * g;
       if (r.held_puck >= 0)
         splat(pixels_, iw, ih, gx, gy, rp * scale, packed(kSingletonColour), packed(kSingletonOutline),
@@ -713,7 +709,7 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     const bool points = 2.0 * robot_reach * ppm <= max_point_px_;
     glUniform1i(robot_points_, points ? 1 : 0);
     glUniform4f(robot_geom_, static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
-                static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + 0.0025));
+                static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + kGripperGapM));
     glUniform1f(robot_ppm_, static_cast<float>(ppm));
     glUniform1f(robot_min_px_, static_cast<float>(kMinRobotPx));
     set_rgb(glGetUniformLocation(robot_.id, "u_body"), kRobotColour);

@@ -45,6 +45,8 @@ std::string bits(unsigned epitope) {
   return out;
 }
 
+ImU32 im_colour(Rgb c) { return IM_COL32(c.r, c.g, c.b, 255); }
+
 // The antibodies' colours in the scrolling plot: the cluster palette, then darker shades of it.
 ImU32 antibody_colour(int i) {
   const Rgb c = kClusterColours[i % std::size(kClusterColours)];
@@ -997,13 +999,13 @@ void Viewer::labels() {
     int shown = 0;
     for (int i = 0; i < static_cast<int>(w.robots.size()) && shown < 3000; ++i) {
       const Robot& r = w.robots[i];
-      const double x = view_.x_px(r.x_m - 0.55 * s.robots.radius_m * r.cos_theta);
-      const double y = view_.y_px(r.y_m - 0.55 * s.robots.radius_m * r.sin_theta);
+      const double x = view_.x_px(r.x_m - kNumberBehind * s.robots.radius_m * r.cos_theta);
+      const double y = view_.y_px(r.y_m - kNumberBehind * s.robots.radius_m * r.sin_theta);
       if (!visible(x, y)) continue;
       const std::string text = fmt::format("{}", i + 1);
       const ImVec2 size = ImGui::CalcTextSize(text.c_str());
       dl->AddText(ImVec2(static_cast<float>(x) - 0.5f * size.x, static_cast<float>(y) - 0.5f * size.y),
-                  IM_COL32(43, 52, 64, 255), text.c_str());
+                  im_colour(kRobotOutline), text.c_str());
       ++shown;
     }
   }
@@ -1013,10 +1015,10 @@ void Viewer::labels() {
     for (const StackLabel& st : scene_.stacks) {
       if (shown >= 2000) break;
       const double lift = kStackLiftPx * (st.count - 1);
-      const double x = view_.x_px(w.puck_x[st.top] + 1.05 * s.pucks.radius_m) + lift;
-      const double y = view_.y_px(w.puck_y[st.top] + 1.05 * s.pucks.radius_m) - lift;
+      const double x = view_.x_px(w.puck_x[st.top] + kStackLabelOffset * s.pucks.radius_m) + lift;
+      const double y = view_.y_px(w.puck_y[st.top] + kStackLabelOffset * s.pucks.radius_m) - lift;
       if (!visible(x, y)) continue;
-      dl->AddText(ImVec2(static_cast<float>(x), static_cast<float>(y) - 7.0f), IM_COL32(40, 44, 52, 255),
+      dl->AddText(ImVec2(static_cast<float>(x), static_cast<float>(y) - 7.0f), im_colour(kInk),
                   fmt::format("x{}", st.count).c_str());
       ++shown;
     }
@@ -1026,7 +1028,7 @@ void Viewer::labels() {
     const Robot& r = w.robots[selected_];
     const std::array<double, kSectors> D =
         live_ ? w.controls[selected_].readings.concentration : concentration_detectors(s, w, selected_);
-    const double label_r = w.derived.ir_reach_m + 0.03;
+    const double label_r = w.derived.ir_reach_m + kConcentrationLabelBeyondM;
     for (int k = 0; k < kSectors; ++k) {
       const double c = r.theta_rad + s.sensors.sector_centres_deg[k] * std::numbers::pi / 180.0;
       const double x = r.x_m + label_r * std::cos(c), y = r.y_m + label_r * std::sin(c);
@@ -1034,7 +1036,7 @@ void Viewer::labels() {
       const std::string text = fmt::format("{}", std::lround(D[k] * s.pucks.count));
       const ImVec2 size = ImGui::CalcTextSize(text.c_str());
       dl->AddText(ImVec2(static_cast<float>(view_.x_px(x)) - 0.5f * size.x, static_cast<float>(view_.y_px(y)) - 0.5f * size.y),
-                  IM_COL32(96, 80, 48, 255), text.c_str());
+                  im_colour(kConcentrationLabel), text.c_str());
     }
   }
   dl->PopClipRect();

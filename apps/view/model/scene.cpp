@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace stigmergy::view {
 
@@ -12,28 +11,9 @@ void build_puck_scene(const Scenario& s, const World& w, PuckScene& out) {
   out.count = count_clusters(s, w);
   out.floor.clear();
   out.stacks.clear();
-  // Union-find over pucks almost on one another, as the snapshots group their stacks.
+  const PuckStacks stacks = puck_stacks(s, w);
   const int n = static_cast<int>(w.puck_x.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  const double near = kStackFraction * s.pucks.radius_m;
-  bool any_stack = false;
-  for (int p = 0; p < n; ++p) {
-    if (w.puck_holder[p] != kFloor) continue;
-    w.puck_grid.for_each_near(w.puck_x[p], w.puck_y[p], near, [&](int q) {
-      if (q > p && std::hypot(w.puck_x[q] - w.puck_x[p], w.puck_y[q] - w.puck_y[p]) < near) {
-        const int a = find(p), b = find(q);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-        any_stack = true;
-      }
-      return true;
-    });
-  }
-  if (!any_stack) {
+  if (!stacks.any) {
     for (int p = 0; p < n; ++p)
       if (w.puck_holder[p] == kFloor) out.floor.push_back({p, out.colour[p], 0});
     return;
@@ -41,27 +21,15 @@ void build_puck_scene(const Scenario& s, const World& w, PuckScene& out) {
   // Each group's members in index order, groups in order of their smallest member (the snapshots' order).
   std::vector<int> size(n, 0), lift(n, 0);
   for (int p = 0; p < n; ++p)
-    if (w.puck_holder[p] == kFloor) lift[p] = size[find(p)]++;
+    if (stacks.root[p] >= 0) lift[p] = size[stacks.root[p]]++;
   std::vector<int> top(n, -1);
   for (int p = 0; p < n; ++p) {
-    if (w.puck_holder[p] != kFloor) continue;
+    if (stacks.root[p] < 0) continue;
     out.floor.push_back({p, out.colour[p], lift[p]});
-    top[find(p)] = p;
+    top[stacks.root[p]] = p;
   }
   for (int root = 0; root < n; ++root)
     if (size[root] > 1) out.stacks.push_back({top[root], size[root]});
-}
-
-Rgb puck_colour(int colour_index) {
-  return colour_index < 0 ? kSingletonColour : kClusterColours[colour_index % std::size(kClusterColours)];
-}
-
-Rgb halo_colour(int colour_index) {
-  const Rgb c = puck_colour(colour_index);
-  auto mix = [](std::uint8_t floor, std::uint8_t colour) {
-    return static_cast<std::uint8_t>(std::lround(0.84 * floor + 0.16 * colour));
-  };
-  return {mix(kFloorColour.r, c.r), mix(kFloorColour.g, c.g), mix(kFloorColour.b, c.b)};
 }
 
 void ViewTransform::fit(const Scenario& s, double margin_px) {

@@ -1,5 +1,5 @@
 // What the viewer draws, as plain data built from a const World (no GL): the pucks coloured by cluster and
-// grouped into stacks as the snapshots draw them (src/render/snapshot.cpp), and the mapping between the
+// grouped into stacks by the snapshots' scene style (stigmergy/scene_style.hpp), and the mapping between the
 // arena's metres and the window's pixels. The renderer uploads these arrays as they are.
 #pragma once
 
@@ -7,18 +7,13 @@
 #include <vector>
 
 #include "stigmergy/clusters.hpp"
-#include "stigmergy/render.hpp"
+#include "stigmergy/scene_style.hpp"
 
 namespace stigmergy::view {
 
-// Pucks closer than this fraction of a radius would hide each other: a stack (as in the snapshots).
-inline constexpr double kStackFraction = 0.5;
-// A stack's coins are offset by this many pixels each, up and to the right (as in the snapshots).
-inline constexpr double kStackLiftPx = 2.5;
-
 struct PuckDraw {
   int puck = 0;
-  int colour = -1;  // index into kClusterColours, -1: a singleton (grey)
+  int colour = -1;  // index into kClusterColours (cluster_colour), -1: a singleton (grey)
   int lift = 0;     // its place in a stack, 0 for the bottom coin
 };
 
@@ -36,12 +31,6 @@ struct PuckScene {
 
 // The cluster colours and stacks of the world's floor pucks (its puck grid must be current).
 void build_puck_scene(const Scenario& s, const World& w, PuckScene& out);
-
-// An RGB colour as the renderer takes it.
-Rgb puck_colour(int colour_index);
-// The snapshot's halo colour (a cluster's colour at alpha 0.16 over the floor), as one opaque colour: the
-// floor is one colour, so overlapping halos do not darken, as in the snapshots.
-Rgb halo_colour(int colour_index);
 
 // Metres to window pixels (x right, y down) and back: the arena's point (centre_x_m, centre_y_m) at the centre
 // of the viewport, `px_per_m` pixels per metre.
