@@ -9,8 +9,8 @@
 #include "commands.hpp"
 #include "recipe.hpp"
 #include "stigmergy/error.hpp"
-#include "stigmergy/render.hpp"
 #include "stigmergy/sweep.hpp"
+#include "sweep_options.hpp"
 
 namespace stigmergy::cli {
 
@@ -31,8 +31,7 @@ int merge_command(const MergeArgs& args) {
   std::error_code ec;
   for (const std::string& d : args.dirs) o.shard_dirs.push_back(fs::absolute(d, ec).string());
   o.out_dir = fs::absolute(args.out_dir, ec).string();
-  if (args.figures) require_gnuplot();
-  if (args.figures) o.on_files = [](const std::string& dir) { plot_output_dir(dir, PlotOptions{}); };
+  if (args.figures) o.on_files = draw_figures_when_written();
   std::string command;
   SweepOutcome outcome;
   {
@@ -58,8 +57,7 @@ Action add_merge_command(CLI::App& app) {
       ->required()
       ->type_name("DIR...");
   cmd->add_option("--out", args->out_dir, "Output directory for the merged results")->required()->type_name("DIR");
-  cmd->add_flag("!--no-figures", args->figures,
-                "Skip the figures and report.html (which need gnuplot); redraw them later with stigmergy plot DIR");
+  add_no_figures_flag(*cmd, args->figures);
   return [args] { return merge_command(*args); };
 }
 
