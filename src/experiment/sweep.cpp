@@ -113,6 +113,18 @@ class JournalPump {
   std::thread thread_;  // last: it starts once the rest is built
 };
 
+// What every runner of the plan's runs needs, on rank 0 and on a worker rank alike.
+RunnerContext runner_context(const SweepPlan& plan, const SweepOptions& o) {
+  RunnerContext ctx;
+  ctx.scenarios = &plan.scenarios;
+  ctx.seeds = &plan.seeds;
+  ctx.check_invariants = o.check_invariants;
+  ctx.threads = o.threads;
+  ctx.stop = o.stop;
+  ctx.fingerprint = plan.fingerprint;
+  return ctx;
+}
+
 }  // namespace
 
 SweepOutcome sweep(const SweepOptions& o) {
@@ -144,15 +156,8 @@ SweepOutcome sweep(const SweepOptions& o) {
   }
   if (link && link->rank() != 0) {
     // A worker rank: the runs rank 0 hands out, nothing written here.
-    RunnerContext ctx;
-    ctx.scenarios = &plan.scenarios;
-    ctx.seeds = &plan.seeds;
-    ctx.check_invariants = o.check_invariants;
-    ctx.threads = o.threads;
-    ctx.stop = o.stop;
-    ctx.fingerprint = plan.fingerprint;
     const Clock::time_point start = Clock::now();
-    const ServeOutcome served = serve_runs(*link, o.jobs, ctx);
+    const ServeOutcome served = serve_runs(*link, o.jobs, runner_context(plan, o));
     outcome.complete = served.complete;
     outcome.wall_s = seconds_since(start);
     outcome.computed_runs = served.stats.runs_by_rank.empty() ? 0 : served.stats.runs_by_rank[0];
@@ -222,14 +227,8 @@ SweepOutcome sweep(const SweepOptions& o) {
 
   const Clock::time_point start = Clock::now();
   JournalPump pump(journal);
-  RunnerContext ctx;
-  ctx.scenarios = &plan.scenarios;
-  ctx.seeds = &plan.seeds;
-  ctx.check_invariants = o.check_invariants;
-  ctx.threads = o.threads;
-  ctx.stop = o.stop;
+  RunnerContext ctx = runner_context(plan, o);
   ctx.abort = &pump.failed();
-  ctx.fingerprint = plan.fingerprint;
   ctx.tick_period_s = o.progress_period_s;
   ctx.on_done = [&](SweepRun&& r) {
     SweepRun& slot = runs[r.point][r.replicate];  // its own slot: no other thread touches it

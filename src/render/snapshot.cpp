@@ -274,28 +274,51 @@ double label_width(cairo_t* cr, const std::string& label, double size) {
   return e.x_advance;
 }
 
+// A key to the colours at height y, laid out right to left from the arena's right edge: each label with its
+// swatch to its left, a puck as the drawing has it (a swarm's pucks are plain discs, the others outlined).
+class ColourKey {
+ public:
+  ColourKey(cairo_t* cr, const Page& page, double y, bool swarm)
+      : cr_(cr), page_(page), y_(y), swarm_(swarm), r_((swarm ? 6.0 : 7.0) * page.unit),
+        gap_((swarm ? 14.0 : 16.0) * page.unit), x_(page.width - page.left) {}
+
+  void add(const std::string& label, Rgb fill) {
+    x_ -= label_width(cr_, label, size_);
+    text_at(cr_, x_, y_, label, size_, kInk, 0.0);
+    x_ -= r_ + 5.0 * page_.unit;
+    if (swarm_) {
+      cairo_new_path(cr_);
+      cairo_arc(cr_, x_, y_, r_, 0.0, 2.0 * std::numbers::pi);
+      set_rgb(cr_, fill);
+      cairo_fill(cr_);
+    } else {
+      cairo_save(cr_);
+      cairo_identity_matrix(cr_);
+      draw_puck(cr_, x_, y_, r_, fill, 1.0 * page_.unit);
+      cairo_restore(cr_);
+    }
+    x_ -= r_ + gap_;
+  }
+
+ private:
+  cairo_t* cr_;
+  const Page& page_;
+  double y_;
+  bool swarm_;
+  double size_ = 12.0 * page_.unit, r_, gap_, x_;
+};
+
 // The key of the swarm drawing: single pucks and the cluster sizes by colour.
 void draw_swarm_key(cairo_t* cr, const Page& page, double y) {
-  const double size = 12.0 * page.unit, r = 6.0 * page.unit;
-  double x = page.width - page.left;
-  auto key = [&](const std::string& label, Rgb fill) {
-    x -= label_width(cr, label, size);
-    text_at(cr, x, y, label, size, kInk, 0.0);
-    x -= r + 5.0 * page.unit;
-    cairo_new_path(cr);
-    cairo_arc(cr, x, y, r, 0.0, 2.0 * std::numbers::pi);
-    set_rgb(cr, fill);
-    cairo_fill(cr);
-    x -= r + 14.0 * page.unit;
-  };
-  key("single", kSingletonColour);
+  ColourKey key(cr, page, y, true);
+  key.add("single", kSingletonColour);
   const int classes = static_cast<int>(std::size(kSwarmClassLow));
   for (int c = classes - 1; c >= 0; --c) {
     const std::string label = c + 1 < classes ? fmt::format("{}-{}", kSwarmClassLow[c], kSwarmClassLow[c + 1] - 1)
                                               : fmt::format("{}+", kSwarmClassLow[c]);
-    key(label, swarm_colour(c));
+    key.add(label, swarm_colour(c));
   }
-  key("pucks per cluster:", kFloorColour);
+  key.add("pucks per cluster:", kFloorColour);
 }
 
 void draw_legend(cairo_t* cr, const Scenario& s, const Page& page) {
@@ -322,26 +345,15 @@ void draw_legend(cairo_t* cr, const Scenario& s, const Page& page) {
   text_at(cr, x1 + 8.0 * page.unit, y,
           bar_m < 1.0 ? fmt::format("{:g} cm", bar_m * 100.0) : fmt::format("{:g} m", bar_m), size, kInk, 0.0);
   // The key to the colours, right-aligned at the arena's right edge.
-  const double r = 7.0 * page.unit;
-  double x = page.width - page.left;
-  auto key = [&](const std::string& label, Rgb fill) {
-    x -= label_width(cr, label, size);
-    text_at(cr, x, y, label, size, kInk, 0.0);
-    x -= r + 5.0 * page.unit;
-    cairo_save(cr);
-    cairo_identity_matrix(cr);
-    draw_puck(cr, x, y, r, fill, 1.0 * page.unit);
-    cairo_restore(cr);
-    x -= r + 16.0 * page.unit;
-  };
   if (s.robots.radius_m * page.ppm < kSwarmRobotPx) {
     draw_swarm_key(cr, page, y);
     return;
   }
-  key("single puck", kSingletonColour);
-  key("3rd", kClusterColours[2]);
-  key("2nd", kClusterColours[1]);
-  key("clusters: largest", kClusterColours[0]);
+  ColourKey key(cr, page, y, false);
+  key.add("single puck", kSingletonColour);
+  key.add("3rd", kClusterColours[2]);
+  key.add("2nd", kClusterColours[1]);
+  key.add("clusters: largest", kClusterColours[0]);
 }
 
 void draw(cairo_t* cr, const Scenario& s, const World& w, int minute, const SnapshotStyle& style, const Page& page) {

@@ -22,6 +22,22 @@ std::vector<Observation> sorted(std::span<const Observation> observations) {
   return v;
 }
 
+// Two samples pooled, each value tagged with its sample (a or b) and sorted by `key`; tied values come in any
+// order, which the tests below never see (they take a group of ties as one).
+template <class T>
+struct Tagged {
+  T value;
+  bool in_a;
+};
+template <class T, class Key>
+std::vector<Tagged<T>> pooled(std::span<const T> a, std::span<const T> b, Key key) {
+  std::vector<Tagged<T>> v;
+  for (const T& x : a) v.push_back({x, true});
+  for (const T& x : b) v.push_back({x, false});
+  std::sort(v.begin(), v.end(), [&](const Tagged<T>& x, const Tagged<T>& y) { return key(x.value) < key(y.value); });
+  return v;
+}
+
 }  // namespace
 
 double percentile(std::span<const double> values, double p) {
@@ -110,22 +126,15 @@ RestrictedMean restricted_mean(const KaplanMeier& km, double tau, double z) {
 }
 
 LogRank log_rank(std::span<const Observation> a, std::span<const Observation> b) {
-  struct Tagged {
-    Observation o;
-    bool in_a;
-  };
-  std::vector<Tagged> v;
-  for (const Observation& o : a) v.push_back({o, true});
-  for (const Observation& o : b) v.push_back({o, false});
-  std::sort(v.begin(), v.end(), [](const Tagged& x, const Tagged& y) { return x.o.time < y.o.time; });
+  const auto v = pooled(a, b, [](const Observation& o) { return o.time; });
   LogRank r;
   double n_a = static_cast<double>(a.size()), n_b = static_cast<double>(b.size());
   for (std::size_t i = 0; i < v.size();) {
-    const double t = v[i].o.time;
+    const double t = v[i].value.time;
     double d_a = 0, d_b = 0, leave_a = 0, leave_b = 0;
-    for (; i < v.size() && v[i].o.time == t; ++i) {
+    for (; i < v.size() && v[i].value.time == t; ++i) {
       (v[i].in_a ? leave_a : leave_b) += 1;
-      if (v[i].o.event) (v[i].in_a ? d_a : d_b) += 1;
+      if (v[i].value.event) (v[i].in_a ? d_a : d_b) += 1;
     }
     const double n = n_a + n_b, d = d_a + d_b;
     if (d > 0) {
@@ -145,20 +154,13 @@ LogRank log_rank(std::span<const Observation> a, std::span<const Observation> b)
 }
 
 MannWhitney mann_whitney(std::span<const double> a, std::span<const double> b) {
-  struct Tagged {
-    double x;
-    bool in_a;
-  };
-  std::vector<Tagged> v;
-  for (double x : a) v.push_back({x, true});
-  for (double x : b) v.push_back({x, false});
-  std::sort(v.begin(), v.end(), [](const Tagged& p, const Tagged& q) { return p.x < q.x; });
+  const auto v = pooled(a, b, [](double x) { return x; });
   const double n = static_cast<double>(v.size());
   const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
   double rank_sum_a = 0.0, ties = 0.0;  // ties: sum of t^3 - t over groups of tied values
   for (std::size_t i = 0; i < v.size();) {
     std::size_t j = i;
-    while (j < v.size() && v[j].x == v[i].x) ++j;
+    while (j < v.size() && v[j].value == v[i].value) ++j;
     const double mid_rank = 0.5 * (static_cast<double>(i + 1) + static_cast<double>(j));
     for (std::size_t k = i; k < j; ++k)
       if (v[k].in_a) rank_sum_a += mid_rank;
