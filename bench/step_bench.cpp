@@ -65,27 +65,19 @@ void step_scaled(benchmark::State& state, const std::string& controller) {
   report_per_robot(state, s);
 }
 
-void BM_ObstacleDetectors(benchmark::State& state) {
+// One robot's detectors (`detect`: obstacle_detectors or concentration_detectors), the two robots in turn.
+template <class Detect>
+void detectors(benchmark::State& state, Detect detect) {
   const Scenario s = paper_with("random");
   const World w = warm_world(s);
   int i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(obstacle_detectors(s, w, i));
+    benchmark::DoNotOptimize(detect(s, w, i));
     i ^= 1;
   }
 }
-BENCHMARK(BM_ObstacleDetectors);
-
-void BM_ConcentrationDetectors(benchmark::State& state) {
-  const Scenario s = paper_with("random");
-  const World w = warm_world(s);
-  int i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(concentration_detectors(s, w, i));
-    i ^= 1;
-  }
-}
-BENCHMARK(BM_ConcentrationDetectors);
+BENCHMARK_CAPTURE(detectors, Obstacle, obstacle_detectors)->Name("BM_ObstacleDetectors");
+BENCHMARK_CAPTURE(detectors, Concentration, concentration_detectors)->Name("BM_ConcentrationDetectors");
 
 // Eq. 1 for every robot of a scaled world (the paper's densities at state.range(0) robots), through the puck
 // rows and by the reference loop over every puck: per decision, the first grows with the square root of the

@@ -22,7 +22,7 @@ ReproduceRun linear_run(const std::string& controller, int robots, int run, std:
   ReproduceRun r;
   r.controller = controller;
   r.robots = robots;
-  r.run = run;
+  r.replicate = run;
   r.minutes_to_single_cluster = t;
   const int end = t ? *t : kCap;
   for (int m = 0; m <= end; ++m) {
@@ -38,7 +38,7 @@ ReproduceRun fig5_run(int run) {
   ReproduceRun r;
   r.controller = "immune";
   r.robots = 2;
-  r.run = run;
+  r.replicate = run;
   r.minutes_to_single_cluster = 16;
   for (int m = 0; m <= 16; ++m) {
     const int c = m <= 6 ? 49 - (34 * m) / 6 : m <= 11 ? 15 - (11 * (m - 6)) / 5 : m < 16 ? 4 - (m - 11) / 2 : 1;

@@ -126,7 +126,7 @@ std::string runs_csv(const std::vector<SettingRuns>& settings) {
   for (const SettingRuns& s : settings)
     for (const ReproduceRun& r : s.runs)
       fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{}\n", r.controller, r.robots,
-                     r.run, r.seed,
+                     r.replicate, r.seed,
                      r.minutes_to_single_cluster ? fmt::format("{}", *r.minutes_to_single_cluster) : "",
                      r.minutes_to_single_cluster ? 1 : 0, r.clusters.size() - 1, r.clusters.back(),
                      r.largest.back(), r.counters.pickups, r.counters.drops,
@@ -143,7 +143,7 @@ std::string sample_runs_csv(const std::vector<SettingRuns>& settings) {
     for (std::size_t k = 0; k < s.runs.size() && k < kSampleRuns; ++k) {
       const ReproduceRun& r = s.runs[k];
       for (std::size_t m = 0; m < r.clusters.size(); ++m)
-        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", r.controller, r.robots, r.run, m,
+        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", r.controller, r.robots, r.replicate, m,
                        r.clusters[m], r.largest[m]);
       out += "\n";  // gnuplot breaks the line between runs
     }

@@ -10,24 +10,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/sweep_journal.hpp"
 #include "stigmergy/reproduce.hpp"
 #include "stigmergy/world.hpp"
 
 namespace stigmergy {
 
-// One finished run as the journal keeps it: all that the report needs, and the record of each minute.
-struct ReproduceRun {
+// One finished run of a setting: the sweep's run as the journal keeps it (its replicate is the run number),
+// with the setting it belongs to.
+struct ReproduceRun : SweepRun {
   std::string controller;
   int robots = 0;
-  int run = 0;
-  std::uint64_t seed = 0;
-  std::optional<int> minutes_to_single_cluster;  // empty: censored at the cap
-  std::vector<int> clusters;  // at minute 0, 1, 2, ... (one record a minute, SPEC 6)
-  std::vector<int> largest;
-  Counters counters;
-  std::int64_t steps = 0;
-  double wall_s = 0.0;  // journalled for timing reports; never written to the result files
-  double cpu_s = 0.0;   // thread CPU time of the run, likewise
 };
 
 struct SettingRuns {

@@ -280,17 +280,9 @@ std::vector<SettingRuns> reproduce_settings(const Experiment& e, const Design& d
       s.ran = true;
       for (const SweepRun& run : runs[index]) {
         ReproduceRun out;
+        static_cast<SweepRun&>(out) = run;
         out.controller = controller;
         out.robots = robots;
-        out.run = run.replicate;
-        out.seed = run.seed;
-        out.minutes_to_single_cluster = run.minutes_to_single_cluster;
-        out.clusters = run.clusters;
-        out.largest = run.largest;
-        out.counters = run.counters;
-        out.steps = run.steps;
-        out.wall_s = run.wall_s;
-        out.cpu_s = run.cpu_s;
         s.runs.push_back(std::move(out));
       }
       break;

@@ -258,18 +258,25 @@ out vec4 o_colour;
 void main() { o_colour = v_colour; }
 )";
 
+// Throws with the driver's log unless `status` of the shader or program `id` is set (glGetShaderiv with
+// glGetShaderInfoLog, or glGetProgramiv with glGetProgramInfoLog).
+template <class GetIv, class GetLog>
+void check_built(GLuint id, GLenum status, GetIv get_iv, GetLog get_log, const std::string& failure) {
+  GLint ok = 0;
+  get_iv(id, status, &ok);
+  if (ok) return;
+  char log[2048];
+  get_log(id, sizeof log, nullptr, log);
+  throw std::runtime_error(fmt::format("OpenGL: {}: {}", failure, log));
+}
+
 GLuint compile(GLenum kind, const std::string& source, const char* name) {
   const GLuint shader = glCreateShader(kind);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(fmt::format("OpenGL: the {} shader does not compile: {}", name, log));
-  }
+  check_built(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog,
+              fmt::format("the {} shader does not compile", name));
   return shader;
 }
 
@@ -289,13 +296,8 @@ GLuint link(const char* vertex, const char* fragment, const char* name, bool pro
   glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    throw std::runtime_error(fmt::format("OpenGL: the {} program does not link: {}", name, log));
-  }
+  check_built(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog,
+              fmt::format("the {} program does not link", name));
   return program;
 }
 

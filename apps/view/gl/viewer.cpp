@@ -127,22 +127,7 @@ void Viewer::publish(Shown& into) const {
   d.puck_holder = w.puck_holder;
   d.puck_grid = w.puck_grid;
   d.robot_grid = w.robot_grid;
-  d.robots.resize(w.robots.size());
-  for (std::size_t i = 0; i < w.robots.size(); ++i) {
-    const Robot& r = w.robots[i];
-    Robot& c = d.robots[i];
-    c.x_m = r.x_m;
-    c.y_m = r.y_m;
-    c.theta_rad = r.theta_rad;
-    c.cos_theta = r.cos_theta;
-    c.sin_theta = r.sin_theta;
-    c.v_mps = r.v_mps;
-    c.omega_radps = r.omega_radps;
-    c.held_puck = r.held_puck;
-    c.backup_steps_left = r.backup_steps_left;
-    c.backup_ended = r.backup_ended;
-    c.command = r.command;
-  }
+  d.robots = w.robots;  // plain data, into the storage of the last copy
   // Controllers stay with the run: the window shows what each robot read at its last decision.
   d.controls.resize(w.controls.size());
   for (std::size_t i = 0; i < w.controls.size(); ++i) d.controls[i].readings = w.controls[i].readings;
