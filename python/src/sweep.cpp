@@ -146,17 +146,12 @@ py::dict run_sweep(const py::object& experiment, int jobs, const std::string& ou
     interrupted->restore();
     throw py::error_already_set();
   }
-  py::dict d;
-  d["name"] = o.experiment.name;
-  d["report"] = o.experiment.report == ReportKind::kSweep ? "sweep" : "reproduce";
-  d["complete"] = outcome.complete;
-  d["points"] = outcome.points;
-  d["total_runs"] = outcome.total_runs;
-  d["resumed_runs"] = outcome.resumed_runs;
-  d["computed_runs"] = outcome.computed_runs;
-  d["wall_s"] = outcome.wall_s;
-  d["jobs"] = outcome.jobs;
-  return d;
+  using py::literals::operator""_a;
+  return py::dict("name"_a = o.experiment.name,
+                  "report"_a = o.experiment.report == ReportKind::kSweep ? "sweep" : "reproduce",
+                  "complete"_a = outcome.complete, "points"_a = outcome.points, "total_runs"_a = outcome.total_runs,
+                  "resumed_runs"_a = outcome.resumed_runs, "computed_runs"_a = outcome.computed_runs,
+                  "wall_s"_a = outcome.wall_s, "jobs"_a = outcome.jobs);
 }
 
 }  // namespace

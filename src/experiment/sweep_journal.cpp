@@ -70,14 +70,10 @@ JournalHeader parse_header(const nlohmann::json& j) {
 }  // namespace
 
 std::string journal_header_line(const JournalHeader& h) {
-  nlohmann::ordered_json j;
-  j[kJournalTag] = kJournalVersion;
-  j["experiment"] = h.experiment;
-  j["fingerprint"] = h.fingerprint;
-  j["points"] = h.points;
-  j["replicates"] = h.replicates;
-  j["seed"] = h.seed;
-  j["max_minutes"] = h.max_minutes;
+  nlohmann::ordered_json j = {{kJournalTag, kJournalVersion}, {"experiment", h.experiment},
+                              {"fingerprint", h.fingerprint}, {"points", h.points},
+                              {"replicates", h.replicates},   {"seed", h.seed},
+                              {"max_minutes", h.max_minutes}};
   if (h.shards > 0) {
     j["shard"] = h.shard;
     j["shards"] = h.shards;

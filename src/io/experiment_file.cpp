@@ -16,12 +16,6 @@ namespace stigmergy {
 
 namespace {
 
-constexpr int kMaxReplicates = 100000;
-constexpr int kMaxFactors = 64;
-constexpr int kMaxLevels = 10000;
-constexpr int kMaxTrajectories = 10000;
-constexpr long long kMaxRuns = 10000000;  // ten million runs: days of a cluster, far beyond one machine
-
 std::string line_of(const toml::node& n) {
   const auto line = n.source().begin.line;
   return line > 0 ? fmt::format(" (line {})", line) : std::string();

@@ -11,6 +11,14 @@
 
 namespace stigmergy {
 
+// The largest experiment a file may ask for, far beyond any study: a slip (a million replicates, a factor
+// of 10^6 levels) is refused before anything runs.
+inline constexpr int kMaxReplicates = 100000;
+inline constexpr int kMaxFactors = 64;
+inline constexpr int kMaxLevels = 10000;
+inline constexpr int kMaxTrajectories = 10000;
+inline constexpr long long kMaxRuns = 10000000;  // ten million runs: days of a cluster, far beyond one machine
+
 // `source` names the experiment in messages (a file's path, or "sweep"), and its stem is the default name;
 // a relative `scenario` or `network` path is taken from `base_dir` (a file's directory; empty: the working
 // directory).

@@ -17,37 +17,29 @@
 namespace stigmergy {
 
 nlohmann::ordered_json to_json(const Network& n) {
-  nlohmann::ordered_json j;
-  j["name"] = n.name;
-  j["source"] = n.source;
-  j["alpha"] = n.alpha;
-  j["beta"] = n.beta;
-  j["euler_step"] = n.euler_step;
-  j["sub_iterations"] = n.sub_iterations;
-  j["level_min"] = n.level_min;
-  j["level_max"] = n.level_max;
-  j["squash_offset"] = n.squash_offset;
-  j["selection_threshold"] = n.selection_threshold;
+  nlohmann::ordered_json j = {{"name", n.name},
+                              {"source", n.source},
+                              {"alpha", n.alpha},
+                              {"beta", n.beta},
+                              {"euler_step", n.euler_step},
+                              {"sub_iterations", n.sub_iterations},
+                              {"level_min", n.level_min},
+                              {"level_max", n.level_max},
+                              {"squash_offset", n.squash_offset},
+                              {"selection_threshold", n.selection_threshold}};
   auto& list = j["antibody"] = nlohmann::ordered_json::array();
-  for (const Antibody& a : n.antibodies) {
-    nlohmann::ordered_json b;
-    b["paratope_type"] = to_string(a.paratope_type);
-    b["paratope"] = a.paratope;
-    b["action"] = to_string(a.action);
-    b["idiotope_type"] = to_string(a.idiotope_type);
-    b["idiotope"] = a.idiotope;
-    b["natural_death"] = a.natural_death;
-    list.push_back(b);
-  }
+  for (const Antibody& a : n.antibodies)
+    list.push_back({{"paratope_type", to_string(a.paratope_type)},
+                    {"paratope", a.paratope},
+                    {"action", to_string(a.action)},
+                    {"idiotope_type", to_string(a.idiotope_type)},
+                    {"idiotope", a.idiotope},
+                    {"natural_death", a.natural_death}});
   return j;
 }
 
 nlohmann::ordered_json to_json(const Scenario& s) {
-  nlohmann::ordered_json j;
-  j["name"] = s.name;
-  j["source"] = s.source;
-  j["controller"] = s.controller;
-  j["seed"] = s.seed;
+  nlohmann::ordered_json j = {{"name", s.name}, {"source", s.source}, {"controller", s.controller}, {"seed", s.seed}};
   j["arena"] = {{"width_m", s.arena.width_m}, {"height_m", s.arena.height_m}};
   j["pucks"] = {{"count", s.pucks.count}, {"radius_m", s.pucks.radius_m}, {"layout", to_string(s.pucks.layout)}};
   j["robots"] = {{"count", s.robots.count},

@@ -387,21 +387,21 @@ ArenaRenderer::ArenaRenderer() {
     glVertexAttribDivisor(index, 1);
   };
 
-  glGenVertexArrays(1, &disc_vao_);
-  glBindVertexArray(disc_vao_);
-  corner();
-  glGenBuffers(1, &disc_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, disc_vbo_);
+  // A vertex array of the quad's corners and a buffer of per-instance attributes, bound for their layout.
+  auto instanced = [&](GLuint& vao, GLuint& vbo) {
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    corner();
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  };
+  instanced(disc_vao_, disc_vbo_);
   attribute(1, 2, GL_FLOAT, GL_FALSE, sizeof(DiscInstance), offsetof(DiscInstance, x));
   attribute(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(DiscInstance), offsetof(DiscInstance, fill));
   attribute(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(DiscInstance), offsetof(DiscInstance, outline));
   attribute(4, 1, GL_FLOAT, GL_FALSE, sizeof(DiscInstance), offsetof(DiscInstance, lift_px));
 
-  glGenVertexArrays(1, &robot_vao_);
-  glBindVertexArray(robot_vao_);
-  corner();
-  glGenBuffers(1, &robot_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, robot_vbo_);
+  instanced(robot_vao_, robot_vbo_);
   attribute(1, 2, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, x));
   attribute(2, 2, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, c));
   attribute(3, 1, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, flags));
