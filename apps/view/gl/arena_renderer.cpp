@@ -50,14 +50,19 @@ uniform vec2 u_offset;
 vec4 project(vec2 p_m) { return vec4(p_m * u_scale + u_offset, 0.0, 1.0); }
 )";
 
-constexpr const char* kDiscVertex = R"(
+// What the instanced shaders (discs and robots) share: each instance is a quad of corners around its centre
+// (metres), or one point when the driver draws points that big.
+constexpr const char* kInstanced = R"(
 layout(location = 0) in vec2 a_corner;
 layout(location = 1) in vec2 a_centre;
+uniform bool u_points;
+)";
+
+constexpr const char* kDiscVertex = R"(
 layout(location = 2) in vec4 a_fill;
 layout(location = 3) in vec4 a_outline;
 layout(location = 4) in float a_lift_px;
 uniform float u_radius_m, u_min_px, u_ppm;
-uniform bool u_points;
 out vec2 v_local_px;
 out vec4 v_fill;
 out vec4 v_outline;
@@ -101,13 +106,10 @@ void main() {
 // outline, the heading, the held puck at the scoop centre g, and the U-shaped gripper around g open to the
 // front, on top; its proportions are the scene style's (robot_shape_glsl).
 constexpr const char* kRobotVertex = R"(
-layout(location = 0) in vec2 a_corner;
-layout(location = 1) in vec2 a_centre;
 layout(location = 2) in vec2 a_heading;
 layout(location = 3) in float a_flags;
 uniform vec4 u_geom;  // R, r_puck, scoop reach, gripper half gap
 uniform float u_ppm, u_min_px;
-uniform bool u_points;
 out vec2 v_local_m;
 flat out float v_k;
 flat out float v_flags;
@@ -286,9 +288,10 @@ std::string robot_shape_glsl() {
                      kHeadingTo, kGripperArm);
 }
 
-GLuint link(const char* vertex, const char* fragment, const char* name, bool projection) {
+// `prelude`: what the vertex shader takes from kProjection and kInstanced.
+GLuint link(const char* vertex, const char* fragment, const char* name, const std::string& prelude) {
   const std::string header = "#version 330 core\n" + robot_shape_glsl();
-  const GLuint vs = compile(GL_VERTEX_SHADER, header + (projection ? kProjection : "") + vertex, name);
+  const GLuint vs = compile(GL_VERTEX_SHADER, header + prelude + vertex, name);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, header + fragment, name);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
@@ -336,40 +339,21 @@ void rect(std::vector<SolidVertex>& out, double x0, double y0, double x1, double
 }  // namespace
 
 ArenaRenderer::ArenaRenderer() {
-  disc_.id = link(kDiscVertex, kDiscFragment, "disc", true);
-  robot_.id = link(kRobotVertex, kRobotFragment, "robot", true);
-  trail_.id = link(kTrailVertex, kTrailFragment, "trail", true);
-  solid_.id = link(kSolidVertex, kSolidFragment, "solid", true);
-  image_.id = link(kImageVertex, kImageFragment, "image", false);
-  image_rect_ = glGetUniformLocation(image_.id, "u_rect");
-  image_tex_ = glGetUniformLocation(image_.id, "u_image");
+  const std::string instanced_prelude = std::string(kProjection) + kInstanced;
+  disc_.id = link(kDiscVertex, kDiscFragment, "disc", instanced_prelude);
+  robot_.id = link(kRobotVertex, kRobotFragment, "robot", instanced_prelude);
+  trail_.id = link(kTrailVertex, kTrailFragment, "trail", kProjection);
+  solid_.id = link(kSolidVertex, kSolidFragment, "solid", kProjection);
+  image_.id = link(kImageVertex, kImageFragment, "image", "");
   glGenTextures(1, &image_tex_id_);
   glBindTexture(GL_TEXTURE_2D, image_tex_id_);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  for (Program* p : {&disc_, &robot_, &trail_, &solid_}) {
-    p->scale = glGetUniformLocation(p->id, "u_scale");
-    p->offset = glGetUniformLocation(p->id, "u_offset");
-  }
-  disc_radius_ = glGetUniformLocation(disc_.id, "u_radius_m");
-  disc_min_px_ = glGetUniformLocation(disc_.id, "u_min_px");
-  disc_outline_px_ = glGetUniformLocation(disc_.id, "u_outline_px");
-  disc_ppm_ = glGetUniformLocation(disc_.id, "u_ppm");
-  disc_points_ = glGetUniformLocation(disc_.id, "u_points");
-  robot_points_ = glGetUniformLocation(robot_.id, "u_points");
   GLfloat range[2] = {1.0f, 1.0f};
   glGetFloatv(GL_POINT_SIZE_RANGE, range);
   max_point_px_ = range[1];
-  robot_geom_ = glGetUniformLocation(robot_.id, "u_geom");
-  robot_ppm_ = glGetUniformLocation(robot_.id, "u_ppm");
-  robot_min_px_ = glGetUniformLocation(robot_.id, "u_min_px");
-  trail_robots_ = glGetUniformLocation(trail_.id, "u_robots");
-  trail_slots_ = glGetUniformLocation(trail_.id, "u_slots");
-  trail_head_ = glGetUniformLocation(trail_.id, "u_head");
-  trail_count_ = glGetUniformLocation(trail_.id, "u_count");
-  trail_tex_ = glGetUniformLocation(trail_.id, "u_xy");
 
   const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
   glGenBuffers(1, &quad_vbo_);
@@ -447,8 +431,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       static_cast<float>(1.0 - 2.0 * (view.viewport_y + 0.5 * view.viewport_h + view.centre_y_m * ppm) / fb_h);
   auto use = [&](const Program& p) {
     glUseProgram(p.id);
-    glUniform2f(p.scale, sx, sy);
-    glUniform2f(p.offset, ox, oy);
+    glUniform2f(p.uniform("u_scale"), sx, sy);
+    glUniform2f(p.uniform("u_offset"), ox, oy);
   };
   const int vx = static_cast<int>(view.viewport_x), vw = static_cast<int>(view.viewport_w);
   const int vy_gl = fb_h - static_cast<int>(view.viewport_y + view.viewport_h), vh = static_cast<int>(view.viewport_h);
@@ -516,11 +500,11 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     use(disc_);
     const double size_px = 2.0 * (std::max(radius_m * ppm, min_px) + 1.0);
     const bool points = size_px <= max_point_px_;
-    glUniform1i(disc_points_, points ? 1 : 0);
-    glUniform1f(disc_radius_, static_cast<float>(radius_m));
-    glUniform1f(disc_min_px_, static_cast<float>(min_px));
-    glUniform1f(disc_ppm_, static_cast<float>(ppm));
-    glUniform1f(disc_outline_px_, static_cast<float>(outline_px));
+    glUniform1i(disc_.uniform("u_points"), points ? 1 : 0);
+    glUniform1f(disc_.uniform("u_radius_m"), static_cast<float>(radius_m));
+    glUniform1f(disc_.uniform("u_min_px"), static_cast<float>(min_px));
+    glUniform1f(disc_.uniform("u_ppm"), static_cast<float>(ppm));
+    glUniform1f(disc_.uniform("u_outline_px"), static_cast<float>(outline_px));
     upload(disc_vbo_, d.data(), d.size() * sizeof(DiscInstance), disc_capacity_);
     glBindVertexArray(disc_vao_);
     if (points)
@@ -551,8 +535,9 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     } else {
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, iw, ih, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
     }
-    glUniform1i(image_tex_, 0);
-    glUniform4f(image_rect_, static_cast<float>(2.0 * vx / fb_w - 1.0), static_cast<float>(2.0 * vy_gl / fb_h - 1.0),
+    glUniform1i(image_.uniform("u_image"), 0);
+    glUniform4f(image_.uniform("u_rect"), static_cast<float>(2.0 * vx / fb_w - 1.0),
+                static_cast<float>(2.0 * vy_gl / fb_h - 1.0),
                 static_cast<float>(2.0 * (vx + vw) / fb_w - 1.0), static_cast<float>(2.0 * (vy_gl + vh) / fb_h - 1.0));
     glBindVertexArray(disc_vao_);  // its first attribute is the quad's corners
     glDrawArrays(GL_TRIANGLES, 0, 6);
@@ -573,12 +558,12 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       glActiveTexture(GL_TEXTURE0);
       glBindTexture(GL_TEXTURE_BUFFER, trail_tex_id_);
       glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, trail_tbo_);
-      glUniform1i(trail_tex_, 0);
-      glUniform1i(trail_robots_, trails->robots);
-      glUniform1i(trail_slots_, trails->slots);
-      glUniform1i(trail_head_, trails->head);
-      glUniform1i(trail_count_, trails->filled);
-      set_rgb(glGetUniformLocation(trail_.id, "u_colour"), kTrailColour);
+      glUniform1i(trail_.uniform("u_xy"), 0);
+      glUniform1i(trail_.uniform("u_robots"), trails->robots);
+      glUniform1i(trail_.uniform("u_slots"), trails->slots);
+      glUniform1i(trail_.uniform("u_head"), trails->head);
+      glUniform1i(trail_.uniform("u_count"), trails->filled);
+      set_rgb(trail_.uniform("u_colour"), kTrailColour);
       glBindVertexArray(trail_vao_);
       glDrawArrays(GL_LINES, 0, 2 * (trails->filled - 1) * trails->robots);
       glDisable(GL_BLEND);
@@ -709,16 +694,16 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   if (!robots.empty()) {
     use(robot_);
     const bool points = 2.0 * robot_reach * ppm <= max_point_px_;
-    glUniform1i(robot_points_, points ? 1 : 0);
-    glUniform4f(robot_geom_, static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
+    glUniform1i(robot_.uniform("u_points"), points ? 1 : 0);
+    glUniform4f(robot_.uniform("u_geom"), static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
                 static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + kGripperGapM));
-    glUniform1f(robot_ppm_, static_cast<float>(ppm));
-    glUniform1f(robot_min_px_, static_cast<float>(kMinRobotPx));
-    set_rgb(glGetUniformLocation(robot_.id, "u_body"), kRobotColour);
-    set_rgb(glGetUniformLocation(robot_.id, "u_outline"), kRobotOutline);
-    set_rgb(glGetUniformLocation(robot_.id, "u_gripper"), kGripperColour);
-    set_rgb(glGetUniformLocation(robot_.id, "u_puck"), kSingletonColour);
-    set_rgb(glGetUniformLocation(robot_.id, "u_puck_outline"), kSingletonOutline);
+    glUniform1f(robot_.uniform("u_ppm"), static_cast<float>(ppm));
+    glUniform1f(robot_.uniform("u_min_px"), static_cast<float>(kMinRobotPx));
+    set_rgb(robot_.uniform("u_body"), kRobotColour);
+    set_rgb(robot_.uniform("u_outline"), kRobotOutline);
+    set_rgb(robot_.uniform("u_gripper"), kGripperColour);
+    set_rgb(robot_.uniform("u_puck"), kSingletonColour);
+    set_rgb(robot_.uniform("u_puck_outline"), kSingletonOutline);
     upload(robot_vbo_, robots.data(), robots.size() * sizeof(RobotInstance), robot_capacity_);
     glBindVertexArray(robot_vao_);
     if (points)

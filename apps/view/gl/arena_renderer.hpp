@@ -45,20 +45,16 @@ class ArenaRenderer {
  private:
   struct Program {
     GLuint id = 0;
-    GLint scale = -1, offset = -1;
+    // A uniform's location, asked of the driver at each draw (a few dozen a frame: nothing beside the draws).
+    GLint uniform(const char* name) const { return glGetUniformLocation(id, name); }
   };
   void upload(GLuint buffer, const void* data, std::size_t bytes, std::size_t& capacity);
 
   Program disc_, robot_, trail_, solid_, image_;
-  GLint image_rect_ = -1, image_tex_ = -1;
   GLuint image_tex_id_ = 0;
   int image_w_ = 0, image_h_ = 0;
   std::vector<std::uint32_t> pixels_;
-  GLint disc_radius_ = -1, disc_min_px_ = -1, disc_outline_px_ = -1, disc_ppm_ = -1;
-  GLint robot_geom_ = -1, robot_ppm_ = -1, robot_min_px_ = -1;
-  GLint disc_points_ = -1, robot_points_ = -1;
   float max_point_px_ = 1.0f;
-  GLint trail_robots_ = -1, trail_slots_ = -1, trail_head_ = -1, trail_count_ = -1, trail_tex_ = -1;
   GLuint quad_vbo_ = 0;
   GLuint disc_vao_ = 0, disc_vbo_ = 0;
   GLuint robot_vao_ = 0, robot_vbo_ = 0;
