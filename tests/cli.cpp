@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -113,6 +114,18 @@ bool wait_for_lines(const fs::path& journal, int lines, int pid) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return false;
+}
+
+::testing::AssertionResult kill_at_lines(const std::vector<std::string>& args, const fs::path& out,
+                                         const fs::path& err, const fs::path& file, int lines) {
+  const int pid = spawn(args, out, err);
+  if (!wait_for_lines(file, lines, pid))
+    return ::testing::AssertionFailure() << args.front() << " ended before it could be killed (" << file << " has "
+                                         << (fs::exists(file) ? count_lines(file) : 0) << " of " << lines << " lines)";
+  ::kill(pid, SIGKILL);
+  if (const int status = wait_for(pid); status != 128 + SIGKILL)
+    return ::testing::AssertionFailure() << args.front() << " ended with " << status << ", not killed by SIGKILL";
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace stigmergy::testing

@@ -34,6 +34,12 @@ int wait_for(int pid);
 // Waits until `file` holds at least `lines` lines, or the child has ended; false if it ended first.
 bool wait_for_lines(const std::filesystem::path& file, int lines, int pid);
 
+// Starts the binary with `args` (stdout and stderr to `out` and `err`) and kills it with SIGKILL once `file`
+// holds at least `lines` lines: a failure when it ended before, or did not die of the signal.
+::testing::AssertionResult kill_at_lines(const std::vector<std::string>& args, const std::filesystem::path& out,
+                                         const std::filesystem::path& err, const std::filesystem::path& file,
+                                         int lines);
+
 // A fresh scratch directory per test (CTest runs tests in parallel processes), removed afterwards.
 class CliTest : public ::testing::Test {
  protected:

@@ -13,20 +13,17 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "sweep_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using stigmergy::testing::read_file;
+using stigmergy::testing::kGrid;
 using stigmergy::testing::write_file;
 
 const fs::path kScripts = fs::path(STIGMERGY_DATA_DIR) / ".." / "scripts" / "cluster";
 const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "response.csv"};
-
-constexpr const char* kGrid =
-    "name = \"grid\"\nreplicates = 2\nmax_minutes = 12\n"
-    "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"immune\"]\n"
-    "[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.08, levels = 3 }\n";
 
 class ClusterScripts : public stigmergy::testing::CliTest {
  protected:

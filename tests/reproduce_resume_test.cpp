@@ -68,10 +68,8 @@ TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
 
   // 1. SIGKILL once a few runs are journalled: nothing but the journal is written.
   const fs::path dir = scratch_ / "cut", journal = dir / ".journal.jsonl";
-  pid_t pid = spawn(sweep("cut", "1", false), scratch_ / "cut-out.txt", scratch_ / "cut-err.txt");
-  ASSERT_TRUE(wait_for_lines(journal, 1 + 3, pid)) << "the sweep ended before it could be killed";
-  ::kill(pid, SIGKILL);
-  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  ASSERT_TRUE(stigmergy::testing::kill_at_lines(sweep("cut", "1", false), scratch_ / "cut-out.txt",
+                                                scratch_ / "cut-err.txt", journal, 1 + 3));
   const int kept = count_lines(journal);
   ASSERT_LT(kept, total_lines) << "the sweep finished before the kill landed";
   for (const std::string& name : kResultFiles) EXPECT_FALSE(fs::exists(dir / name)) << name;
@@ -82,7 +80,7 @@ TEST_F(ReproduceResume, KilledAndInterruptedSweepsResumeToTheSameFiles) {
   }
 
   // 2. Resume, and stop it cleanly with SIGINT after a few more runs: exit 130, whole lines only.
-  pid = spawn(sweep("cut", "2", true), scratch_ / "int-out.txt", scratch_ / "int-err.txt");
+  const pid_t pid = spawn(sweep("cut", "2", true), scratch_ / "int-out.txt", scratch_ / "int-err.txt");
   ASSERT_TRUE(wait_for_lines(journal, kept + 2, pid)) << "the resumed sweep ended before it could be interrupted";
   ::kill(pid, SIGINT);
   EXPECT_EQ(wait_for(pid), 130) << read_text(scratch_ / "int-err.txt");

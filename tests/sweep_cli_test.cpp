@@ -13,20 +13,13 @@
 
 #include "cli.hpp"
 #include "render/csv.hpp"
+#include "sweep_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using stigmergy::testing::CliResult;
-using stigmergy::testing::read_file;
-using stigmergy::testing::write_file;
+using namespace stigmergy::testing;  // NOLINT: the CLI helpers and the shared sweep files
 
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
-
-constexpr const char* kGrid =
-    "name = \"grid\"\nreplicates = 2\nmax_minutes = 12\n"
-    "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"immune\"]\n"
-    "[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.08, levels = 3 }\n";
 constexpr const char* kOneAtATime =
     "name = \"oat\"\ndesign = \"one-at-a-time\"\nreplicates = 2\nmax_minutes = 12\n"
     "scenario = \"scenarios/paper.toml\"\n"
@@ -158,10 +151,7 @@ TEST_F(SweepCli, KilledPartWayAndResumedGivesTheSameFiles) {
   const std::vector<std::string> args{"sweep", file.string(), "--out", (scratch_ / "cut").string(), "--no-figures",
                                       "--jobs", "1", "--resume"};
   const fs::path journal = scratch_ / "cut" / ".journal.jsonl";
-  const int pid = stigmergy::testing::spawn(args, scratch_ / "o.txt", scratch_ / "e.txt");
-  ASSERT_TRUE(stigmergy::testing::wait_for_lines(journal, 1 + 3, pid)) << "the sweep ended before it could be killed";
-  ::kill(pid, SIGKILL);
-  EXPECT_EQ(stigmergy::testing::wait_for(pid), 128 + SIGKILL);
+  ASSERT_TRUE(kill_at_lines(args, scratch_ / "o.txt", scratch_ / "e.txt", journal, 1 + 3));
   EXPECT_FALSE(fs::exists(scratch_ / "cut" / "runs.csv"));
   const int kept = stigmergy::testing::count_lines(journal) - 1;
   EXPECT_LT(kept, 12);

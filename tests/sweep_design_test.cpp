@@ -27,6 +27,13 @@ std::string show(const DesignPoint& p) {
   return out;
 }
 
+// Every point of the design, shown, in order.
+std::vector<std::string> shown(const Design& d) {
+  std::vector<std::string> out;
+  for (const DesignPoint& p : d.points) out.push_back(show(p));
+  return out;
+}
+
 TEST(SweepDesign, GridIsTheFullFactorialWithTheLastFactorFastest) {
   const Experiment e = parse(
       "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"immune\"]\n"
@@ -61,13 +68,9 @@ TEST(SweepDesign, OneAtATimeVariesEachFactorWithTheOthersAtTheScenariosValue) {
   const Design d = make_design(e);
   // The base point (the scenario's 2 robots at 0.05 m/s), then robots 1 and 4 (2 is the base), then the speeds.
   ASSERT_EQ(d.points.size(), 5u);
-  EXPECT_EQ(show(d.points[0]), "2 0.05");
+  EXPECT_EQ(shown(d), (std::vector<std::string>{"2 0.05", "1 0.05", "4 0.05", "2 0.03", "2 0.07"}));
   EXPECT_EQ(d.points[0].varied, -1);
-  EXPECT_EQ(show(d.points[1]), "1 0.05");
-  EXPECT_EQ(show(d.points[2]), "4 0.05");
   EXPECT_EQ(d.points[1].varied, 0);
-  EXPECT_EQ(show(d.points[3]), "2 0.03");
-  EXPECT_EQ(show(d.points[4]), "2 0.07");
   EXPECT_EQ(d.points[4].varied, 1);
 }
 
@@ -80,15 +83,11 @@ TEST(SweepDesign, ACrossedFactorRepeatsTheOneAtATimeDesignAtEachOfItsValues) {
   // Per controller: its base point (the scenario's 2 robots), then robots 1 and 4; the controller never varies
   // alone.
   ASSERT_EQ(d.points.size(), 6u);
-  EXPECT_EQ(show(d.points[0]), "immune 2");
+  EXPECT_EQ(shown(d),
+            (std::vector<std::string>{"immune 2", "immune 1", "immune 4", "rules 2", "rules 1", "rules 4"}));
   EXPECT_EQ(d.points[0].varied, -1);
-  EXPECT_EQ(show(d.points[1]), "immune 1");
-  EXPECT_EQ(show(d.points[2]), "immune 4");
   EXPECT_EQ(d.points[2].varied, 1);
-  EXPECT_EQ(show(d.points[3]), "rules 2");
   EXPECT_EQ(d.points[3].varied, -1);
-  EXPECT_EQ(show(d.points[4]), "rules 1");
-  EXPECT_EQ(show(d.points[5]), "rules 4");
 }
 
 constexpr const char* kMorris =

@@ -18,24 +18,12 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "sweep_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using stigmergy::testing::CliResult;
-using stigmergy::testing::count_lines;
-using stigmergy::testing::read_file;
-using stigmergy::testing::write_file;
-
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
-const std::vector<std::string> kReproduceFiles{"runs.csv",     "curves.csv", "summary.csv",    "comparisons.csv",
-                                               "summary.json", "claims.md",  "sample_runs.csv"};
-
-// 6 points x 2 replicates = 12 short runs.
-constexpr const char* kGrid =
-    "name = \"grid\"\nreplicates = 2\nmax_minutes = 12\n"
-    "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"immune\"]\n"
-    "[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.08, levels = 3 }\n";
+using namespace stigmergy::testing;  // NOLINT: the CLI helpers and the shared sweep files
 
 #ifdef STIGMERGY_MPIEXEC
 // mpirun on this machine: more ranks than cores, as root when the tests run as root.

@@ -11,23 +11,12 @@
 #include <gtest/gtest.h>
 
 #include "cli.hpp"
+#include "sweep_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using stigmergy::testing::CliResult;
-using stigmergy::testing::count_lines;
-using stigmergy::testing::read_file;
-using stigmergy::testing::write_file;
-
-// The result files (the journal holds each run's wall and CPU time, which no two sweeps share).
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
-
-// 6 points x 2 replicates = 12 runs; shard k/3 holds the runs k-1, k+2, k+5, k+8 of the sweep's order.
-constexpr const char* kGrid =
-    "name = \"grid\"\nreplicates = 2\nmax_minutes = 12\n"
-    "[[factor]]\nkey = \"controller\"\nvalues = [\"rules\", \"immune\"]\n"
-    "[[factor]]\nkey = \"robots.speed_mps\"\nrange = { from = 0.04, to = 0.08, levels = 3 }\n";
+using namespace stigmergy::testing;  // NOLINT: the CLI helpers and the shared sweep files
 
 class SweepShard : public stigmergy::testing::CliTest {
  protected:
@@ -100,10 +89,7 @@ TEST_F(SweepShard, AShardKilledPartWayAndRerunResumesAndNeverRepeatsARun) {
   const std::vector<std::string> args{"sweep", file_.string(), "--shard", "2/3", "--out", dir("s2"),
                                       "--no-figures", "--jobs", "1"};
   const fs::path journal = scratch_ / "s2" / ".journal.jsonl";
-  const int pid = stigmergy::testing::spawn(args, scratch_ / "o.txt", scratch_ / "e.txt");
-  ASSERT_TRUE(stigmergy::testing::wait_for_lines(journal, 1 + 1, pid)) << "the shard ended before it could be killed";
-  ::kill(pid, SIGKILL);
-  EXPECT_EQ(stigmergy::testing::wait_for(pid), 128 + SIGKILL);
+  ASSERT_TRUE(kill_at_lines(args, scratch_ / "o.txt", scratch_ / "e.txt", journal, 1 + 1));
   const int kept = count_lines(journal) - 1;
   ASSERT_LT(kept, 4);
   // Merging now is refused: shard 2/3 is incomplete.

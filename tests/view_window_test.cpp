@@ -116,6 +116,15 @@ class ViewWindow : public testing::CliTest {
   }
   fs::path shot(const std::string& name) { return scratch_ / "shots" / (name + ".png"); }
 
+  // `stigmergy run --controller C --seed S --max-minutes M --no-figures --out DIR`.
+  ::testing::AssertionResult ran_into(const fs::path& dir, const std::string& controller, int seed, int minutes) {
+    const CliResult r = run_cli({"run", "--controller", controller, "--seed", std::to_string(seed), "--max-minutes",
+                                 std::to_string(minutes), "--no-figures", "--out", dir.string()},
+                                scratch_);
+    if (r.status == 0) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "stigmergy run: exit " << r.status << ": " << r.err;
+  }
+
   static testing::Xvfb* xvfb_;
 };
 
@@ -254,10 +263,7 @@ TEST_F(ViewWindow, OneDecisionIsOneDecisionPeriod) {
 
 TEST_F(ViewWindow, AnUneditedViewedRunWritesTheFilesOfStigmergyRun) {
   const fs::path ran = scratch_ / "ran", viewed = scratch_ / "viewed";
-  const CliResult a = run_cli({"run", "--controller", "immune", "--seed", "6", "--max-minutes", "3", "--no-figures",
-                               "--out", ran.string()},
-                              scratch_);
-  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_TRUE(ran_into(ran, "immune", 6, 3));
   // Played at x50 for a while (uneven steps per frame), paused, stepped: the same run all the same.
   const CliResult b = view({"--controller", "immune", "--seed", "6", "--max-minutes", "3", "--out", viewed.string()},
                            "speed 50\nplay\nwait 100\npause\nstep 77\ndecide 3\nminute 10\n");
@@ -274,10 +280,7 @@ TEST_F(ViewWindow, AnUneditedViewedRunWritesTheFilesOfStigmergyRun) {
 // still records run's minutes, whatever the frames did meanwhile.
 TEST_F(ViewWindow, TheSimulationThreadRecordsTheSameRun) {
   const fs::path ran = scratch_ / "ran", viewed = scratch_ / "viewed";
-  const CliResult a = run_cli({"run", "--controller", "rules", "--seed", "9", "--max-minutes", "2", "--no-figures",
-                               "--out", ran.string()},
-                              scratch_);
-  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_TRUE(ran_into(ran, "rules", 9, 2));
   const CliResult b = run_cli({"view", "--controller", "rules", "--seed", "9", "--max-minutes", "2", "--speed", "0",
                                "--quit-after", "4", "--stats", "--out", viewed.string()},
                               scratch_, on_display());
@@ -332,10 +335,7 @@ TEST_F(ViewWindow, ADragOntoAnotherRobotStopsTheScriptWithExit2) {
 
 TEST_F(ViewWindow, AReplayShowsTheRecordedPosesAtAChosenTime) {
   const fs::path dir = scratch_ / "run";
-  const CliResult a = run_cli({"run", "--controller", "rules", "--seed", "4", "--max-minutes", "2", "--no-figures",
-                               "--out", dir.string()},
-                              scratch_);
-  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_TRUE(ran_into(dir, "rules", 4, 2));
   const CliResult r = view({"--replay", dir.string()}, "seek 73.5\nselect 0\nscreenshot r\nminute 1\nscreenshot s\n");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(state("r")["mode"], "replay");

@@ -61,6 +61,8 @@ int snapshot_width_px(const Scenario& s, const SnapshotStyle& style = {});
 
 // "snapshot-06.png": the minute zero-padded to two digits (more when needed), so that files sort by time.
 std::string snapshot_file_name(int minute, ImageFormat format);
+// The minutes of the snapshots in `dir` in any of `formats`, ascending, each once.
+std::vector<int> snapshot_minutes_in(const std::string& dir, const std::vector<ImageFormat>& formats);
 
 // ---- The replay record (report.html) ----
 

@@ -109,21 +109,17 @@ void TomlReader::read(const char* k, bool& out) {
   else bad(k, *n, "must be true or false");
 }
 
-const toml::table* TomlReader::table(const char* k) {
+template <class T>
+const T* TomlReader::node_as(const char* k, const char* allowed) {
   const toml::node* n = find(k);
   if (!n) return nullptr;
-  if (auto t = n->as_table()) return t;
-  bad(k, *n, "must be a table");
+  if (const T* v = n->as<T>()) return v;
+  bad(k, *n, allowed);
   return nullptr;
 }
 
-const toml::array* TomlReader::array(const char* k) {
-  const toml::node* n = find(k);
-  if (!n) return nullptr;
-  if (auto a = n->as_array()) return a;
-  bad(k, *n, "must be an array");
-  return nullptr;
-}
+const toml::table* TomlReader::table(const char* k) { return node_as<toml::table>(k, "must be a table"); }
+const toml::array* TomlReader::array(const char* k) { return node_as<toml::array>(k, "must be an array"); }
 
 void TomlReader::reject_unknown() {
   for (const auto& [k, node] : table_) {

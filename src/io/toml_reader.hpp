@@ -32,6 +32,9 @@ class TomlReader {
 
  private:
   const toml::node* find(const char* key);
+  // The node at `key` as a T (a table, an array), nullptr when absent; a node of another type is reported.
+  template <class T>
+  const T* node_as(const char* key, const char* allowed);
   const toml::table& table_;
   std::string prefix_;
   ProblemList& problems_;

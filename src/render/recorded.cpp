@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <set>
 
 #include <fmt/format.h>
@@ -188,14 +187,7 @@ std::vector<std::string> plot_output_dir(const std::string& dir, const PlotOptio
   std::vector<int> minutes = options.snapshot_minutes;
   if (minutes.empty()) {
     // The snapshots already there, whatever their format.
-    static const std::regex kSnapshot(R"(snapshot-(\d+)\.(png|svg|pdf))");
-    std::set<int> found;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-      std::smatch m;
-      const std::string name = e.path().filename().string();
-      if (std::regex_match(name, m, kSnapshot)) found.insert(std::stoi(m[1].str()));
-    }
-    minutes.assign(found.begin(), found.end());
+    minutes = snapshot_minutes_in(dir, {ImageFormat::kPng, ImageFormat::kSvg, ImageFormat::kPdf});
   }
   if (!minutes.empty()) {
     const std::vector<int> recorded = recorded_minutes(dir);

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <regex>
-#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -208,18 +207,6 @@ std::string csv_table(const Csv& csv) {
   return out + "</tbody></table></div>\n";
 }
 
-// The snapshots of the directory, by minute.
-std::vector<int> snapshot_minutes(const fs::path& dir) {
-  static const std::regex kSnapshot(R"(snapshot-(\d+)\.(png|svg))");
-  std::set<int> minutes;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, kSnapshot)) minutes.insert(std::stoi(m[1].str()));
-  }
-  return {minutes.begin(), minutes.end()};
-}
-
 // The replay's data from minutes.csv, trajectory.csv and puck_events.csv, or null when there is no
 // trajectory (a run recorded without one).
 nlohmann::ordered_json replay_data(const fs::path& dir, const Scenario& s) {
@@ -355,7 +342,7 @@ std::string run_report(const fs::path& dir) {
       !curves.empty())
     body += "<h2>Curves</h2>\n" + curves;
 
-  const std::vector<int> shots = snapshot_minutes(dir);
+  const std::vector<int> shots = snapshot_minutes_in(dir.string(), {ImageFormat::kPng, ImageFormat::kSvg});
   if (!shots.empty()) {
     body += "<h2>Snapshots</h2>\n<div class=\"snapshots\">\n";
     for (int m : shots) {

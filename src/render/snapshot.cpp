@@ -8,10 +8,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <numbers>
+#include <regex>
+#include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "render/cairo_util.hpp"
 #include "stigmergy/clusters.hpp"
@@ -492,6 +496,19 @@ std::vector<ImageFormat> parse_image_formats(const std::string& list, const std:
 
 std::string snapshot_file_name(int minute, ImageFormat format) {
   return fmt::format("snapshot-{:02}.{}", minute, extension(format));
+}
+
+std::vector<int> snapshot_minutes_in(const std::string& dir, const std::vector<ImageFormat>& formats) {
+  std::vector<std::string> extensions;
+  for (ImageFormat f : formats) extensions.emplace_back(extension(f));
+  const std::regex name_of_one(fmt::format(R"(snapshot-(\d+)\.({}))", fmt::join(extensions, "|")));
+  std::set<int> minutes;
+  for (const std::filesystem::directory_entry& e : std::filesystem::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    if (std::regex_match(name, m, name_of_one)) minutes.insert(std::stoi(m[1].str()));
+  }
+  return {minutes.begin(), minutes.end()};
 }
 
 int snapshot_width_px(const Scenario& s, const SnapshotStyle& style) {

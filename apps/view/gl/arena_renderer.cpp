@@ -422,6 +422,16 @@ void ArenaRenderer::upload(GLuint buffer, const void* data, std::size_t bytes, s
   if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
 }
 
+void ArenaRenderer::draw_instances(GLuint vao, GLuint vbo, const void* data, std::size_t count, std::size_t bytes,
+                                   std::size_t& capacity, bool points) {
+  upload(vbo, data, count * bytes, capacity);
+  glBindVertexArray(vao);
+  if (points)
+    glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(count));
+  else
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count));
+}
+
 void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& pucks, const Trails* trails,
                          const ViewTransform& view, int fb_w, int fb_h, const DrawOptions& options) {
   const double ppm = view.px_per_m;
@@ -505,12 +515,7 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     glUniform1f(disc_.uniform("u_min_px"), static_cast<float>(min_px));
     glUniform1f(disc_.uniform("u_ppm"), static_cast<float>(ppm));
     glUniform1f(disc_.uniform("u_outline_px"), static_cast<float>(outline_px));
-    upload(disc_vbo_, d.data(), d.size() * sizeof(DiscInstance), disc_capacity_);
-    glBindVertexArray(disc_vao_);
-    if (points)
-      glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(d.size()));
-    else
-      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(d.size()));
+    draw_instances(disc_vao_, disc_vbo_, d.data(), d.size(), sizeof(DiscInstance), disc_capacity_, points);
   };
   // Only what can be seen is sent: at a close zoom most of a big arena is off screen.
   const double x_lo = view.x_m(view.viewport_x), x_hi = view.x_m(view.viewport_x + view.viewport_w);
@@ -704,12 +709,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     set_rgb(robot_.uniform("u_gripper"), kGripperColour);
     set_rgb(robot_.uniform("u_puck"), kSingletonColour);
     set_rgb(robot_.uniform("u_puck_outline"), kSingletonOutline);
-    upload(robot_vbo_, robots.data(), robots.size() * sizeof(RobotInstance), robot_capacity_);
-    glBindVertexArray(robot_vao_);
-    if (points)
-      glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(robots.size()));
-    else
-      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(robots.size()));
+    draw_instances(robot_vao_, robot_vbo_, robots.data(), robots.size(), sizeof(RobotInstance), robot_capacity_,
+                   points);
   }
 
   // The selected robot's ring.

@@ -49,6 +49,10 @@ class ArenaRenderer {
     GLint uniform(const char* name) const { return glGetUniformLocation(id, name); }
   };
   void upload(GLuint buffer, const void* data, std::size_t bytes, std::size_t& capacity);
+  // `count` instances of `bytes` each from `data` through the vertex array `vao` of the bound program: one point
+  // each, or the two triangles of a quad each.
+  void draw_instances(GLuint vao, GLuint vbo, const void* data, std::size_t count, std::size_t bytes,
+                      std::size_t& capacity, bool points);
 
   Program disc_, robot_, trail_, solid_, image_;
   GLuint image_tex_id_ = 0;
