@@ -17,19 +17,21 @@ TEST(Clusters, PaperStartIs49SingleClusters) {
   EXPECT_EQ(c.largest, 1);
 }
 
-TEST(Clusters, ChainLinksTransitivelyAtOneDiameterGap) {
+// The clusters of floor pucks at these places in the paper's arena, its one robot out of their way.
+ClusterCount clusters_of(const std::vector<std::pair<double, double>>& pucks) {
   const Scenario s = paper_scenario();
+  return count_clusters(s, hand_made_world(s, {{0.8, 0.8, 0}}, pucks));
+}
+
+TEST(Clusters, ChainLinksTransitivelyAtOneDiameterGap) {
   // Centres 0.06 m apart (gap = one diameter) link; 0.0601 m does not.
-  const World w = hand_made_world(s, {{0.8, 0.8, 0}}, {{0.1, 0.1}, {0.16, 0.1}, {0.22, 0.1}, {0.2801, 0.1}});
-  const ClusterCount c = count_clusters(s, w);
+  const ClusterCount c = clusters_of({{0.1, 0.1}, {0.16, 0.1}, {0.22, 0.1}, {0.2801, 0.1}});
   EXPECT_EQ(c.clusters, 2);
   EXPECT_EQ(c.largest, 3);
 }
 
 TEST(Clusters, StackCountsEveryPuck) {
-  const Scenario s = paper_scenario();
-  const World w = hand_made_world(s, {{0.8, 0.8, 0}}, {{0.3, 0.3}, {0.3, 0.3}, {0.3, 0.3}, {0.6, 0.6}});
-  const ClusterCount c = count_clusters(s, w);
+  const ClusterCount c = clusters_of({{0.3, 0.3}, {0.3, 0.3}, {0.3, 0.3}, {0.6, 0.6}});
   EXPECT_EQ(c.clusters, 2);
   EXPECT_EQ(c.largest, 3);
 }

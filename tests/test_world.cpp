@@ -4,12 +4,23 @@
 
 namespace stigmergy::testing {
 
-World hand_made_world(const Scenario& base, const std::vector<Pose>& robots,
-                      const std::vector<std::pair<double, double>>& pucks) {
+namespace {
+
+// The base scenario with the hand-made world's robot and puck counts, and its robots' poses.
+Scenario fitted(const Scenario& base, const std::vector<Pose>& robots,
+                const std::vector<std::pair<double, double>>& pucks) {
   Scenario s = base;
   s.pucks.count = static_cast<int>(pucks.size());
   s.robots.count = static_cast<int>(robots.size());
   s.robots.initial_poses = robots;
+  return s;
+}
+
+}  // namespace
+
+World hand_made_world(const Scenario& base, const std::vector<Pose>& robots,
+                      const std::vector<std::pair<double, double>>& pucks) {
+  const Scenario s = fitted(base, robots, pucks);
   World w = make_world(s, 0);
   for (std::size_t p = 0; p < pucks.size(); ++p) {
     w.puck_x[p] = pucks[p].first;
@@ -21,10 +32,7 @@ World hand_made_world(const Scenario& base, const std::vector<Pose>& robots,
 
 HandMade hand_made(const Scenario& base, const std::vector<Pose>& robots,
                    const std::vector<std::pair<double, double>>& pucks) {
-  Scenario s = base;
-  s.pucks.count = static_cast<int>(pucks.size());
-  s.robots.count = static_cast<int>(robots.size());
-  s.robots.initial_poses = robots;
+  Scenario s = fitted(base, robots, pucks);
   World w = hand_made_world(s, robots, pucks);
   return {std::move(s), std::move(w)};
 }
