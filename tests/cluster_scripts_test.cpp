@@ -23,7 +23,8 @@ using stigmergy::testing::kGrid;
 using stigmergy::testing::write_file;
 
 const fs::path kScripts = fs::path(STIGMERGY_DATA_DIR) / ".." / "scripts" / "cluster";
-const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "response.csv"};
+const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "response.csv", "main_effects.csv",
+                                           "interaction.csv"};
 
 class ClusterScripts : public stigmergy::testing::CliTest {
  protected:

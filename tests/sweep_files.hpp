@@ -7,7 +7,8 @@
 
 namespace stigmergy::testing {
 
-inline const std::vector<std::string> kSweepFiles{"design.csv", "runs.csv", "points.csv", "effects.csv", "response.csv"};
+inline const std::vector<std::string> kSweepFiles{"design.csv",   "runs.csv",         "points.csv",     "effects.csv",
+                                                  "response.csv", "main_effects.csv", "interaction.csv"};
 inline const std::vector<std::string> kReproduceFiles{"runs.csv",     "curves.csv", "summary.csv",    "comparisons.csv",
                                                       "summary.json", "claims.md",  "sample_runs.csv"};
 

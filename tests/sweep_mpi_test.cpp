@@ -63,7 +63,7 @@ class SweepMpi : public stigmergy::testing::CliTest {
   }
   void expect_same_files(const std::vector<std::string>& names, const std::string& a, const std::string& b) {
     for (const std::string& name : names) {
-      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris and one-at-a-time designs only
+      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris only; main_effects.csv, interaction.csv: grids
         EXPECT_FALSE(fs::exists(scratch_ / b / name)) << b << "/" << name;
         continue;
       }

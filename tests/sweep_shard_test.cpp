@@ -44,7 +44,7 @@ class SweepShard : public stigmergy::testing::CliTest {
   void expect_same_files(const std::string& a, const std::string& b) {
     int compared = 0;
     for (const std::string& name : kSweepFiles) {
-      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris and one-at-a-time designs only
+      if (!fs::exists(scratch_ / a / name)) {  // effects.csv: Morris only; main_effects.csv, interaction.csv: grids
         EXPECT_FALSE(fs::exists(scratch_ / b / name)) << b << "/" << name;
         continue;
       }
