@@ -16,6 +16,10 @@ namespace stigmergy::cli {
 
 namespace {
 
+constexpr const char* kAbout =
+    "Merge the shards of a sweep or reproduce run with --shard K/N (a job array) into the results of the whole "
+    "sweep, the same bytes as on one machine; refuses shards missing, given twice or of another experiment";
+
 struct MergeArgs {
   std::vector<std::string> dirs;
   std::string out_dir;
@@ -49,10 +53,7 @@ int merge_command(const MergeArgs& args) {
 
 Action add_merge_command(CLI::App& app) {
   auto args = std::make_shared<MergeArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "merge",
-      "Merge the shards of a sweep or reproduce run with --shard K/N (a job array) into the results of the whole "
-      "sweep, the same bytes as on one machine; refuses shards missing, given twice or of another experiment");
+  CLI::App* cmd = app.add_subcommand("merge", kAbout);
   cmd->add_option("DIR", args->dirs, "The shards' output directories, each holding its .journal.jsonl")
       ->required()
       ->type_name("DIR...");
