@@ -47,6 +47,11 @@ if(STIGMERGY_SANITIZE)
   target_compile_options(stigmergy_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
   target_link_options(stigmergy_flags INTERFACE -fsanitize=address,undefined)
+  # A Debug build at -O1, AddressSanitizer's own advice: every check is still made (assertions and the
+  # invariant checks too, NDEBUG stays unset), and the suite runs several times faster than at -O0.
+  if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+    target_compile_options(stigmergy_flags INTERFACE -O1)
+  endif()
 endif()
 
 if(STIGMERGY_TSAN)
@@ -73,6 +78,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND STIGMERGY_LTO AND NOT STIGMERGY_SANIT
   else()
     message(STATUS "No link-time optimisation: ${STIGMERGY_LTO_MESSAGE}")
   endif()
+endif()
+# Otherwise none anywhere: pybind11_add_module links the Python module with -flto of its own unless this is set
+# (in CI, a serial link-time compile for a module only the tests load).
+if(NOT CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 endif()
 
 file(GLOB_RECURSE STIGMERGY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
@@ -133,9 +143,13 @@ if(STIGMERGY_BUILD_PYTHON)
 endif()
 
 file(GLOB STIGMERGY_APP_SOURCES CONFIGURE_DEPENDS apps/stigmergy/*.cpp)
-# apps/view/options.cpp: `stigmergy view` parses the viewer's options itself (no GL in it), then execs
-# stigmergy-view.
-add_executable(stigmergy ${STIGMERGY_APP_SOURCES} apps/view/options.cpp)
+# The options `stigmergy view` and stigmergy-view both parse (no GL in them): `stigmergy view` checks them
+# itself, then execs stigmergy-view. Compiled once for both.
+add_library(stigmergy_view_options OBJECT apps/view/options.cpp apps/stigmergy/scenario_options.cpp)
+target_include_directories(stigmergy_view_options PRIVATE apps)
+target_link_libraries(stigmergy_view_options PRIVATE stigmergy_core CLI11::CLI11)
+list(REMOVE_ITEM STIGMERGY_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/stigmergy/scenario_options.cpp)
+add_executable(stigmergy ${STIGMERGY_APP_SOURCES} $<TARGET_OBJECTS:stigmergy_view_options>)
 target_link_libraries(stigmergy PRIVATE stigmergy_core CLI11::CLI11)
 set_target_properties(stigmergy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(TARGET stigmergy_mpi)
@@ -156,7 +170,7 @@ if(STIGMERGY_BUILD_VIEW)
   find_package(OpenGL REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   file(GLOB STIGMERGY_VIEW_SOURCES CONFIGURE_DEPENDS apps/view/gl/*.cpp)
-  add_executable(stigmergy-view ${STIGMERGY_VIEW_SOURCES} apps/view/options.cpp apps/stigmergy/scenario_options.cpp)
+  add_executable(stigmergy-view ${STIGMERGY_VIEW_SOURCES} $<TARGET_OBJECTS:stigmergy_view_options>)
   target_include_directories(stigmergy-view PRIVATE apps src)
   target_link_libraries(stigmergy-view PRIVATE stigmergy_view_model CLI11::CLI11 glfw OpenGL::GL PkgConfig::IMGUI)
   set_target_properties(stigmergy-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -167,6 +181,19 @@ if(STIGMERGY_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB STIGMERGY_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  if(STIGMERGY_SANITIZE)
+    # `make sanitize` leaves out these files' tests (the Makefile's -E: the behaviour runs, the browser, and what
+    # `make tsan` runs); they are built only where they run. Without the window, its tests are empty.
+    list(REMOVE_ITEM STIGMERGY_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tests/controllers_behaviour_test.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tests/rank_runner_test.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests/reproduce_resume_test.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests/reproduce_threads_test.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests/step_threads_test.cpp)
+    if(NOT STIGMERGY_BUILD_VIEW)
+      list(REMOVE_ITEM STIGMERGY_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tests/view_window_test.cpp
+        ${CMAKE_CURRENT_SOURCE_DIR}/tests/xvfb.cpp)
+    endif()
+  endif()
   if(STIGMERGY_TSAN)
     # `make tsan` runs only the tests where threads share state (the Makefile's TSAN_TESTS): the files that
     # hold them, and the helpers. The rest, built under ThreadSanitizer, would cost CI minutes and never run.
@@ -177,7 +204,17 @@ if(STIGMERGY_BUILD_TESTS)
   endif()
   add_executable(stigmergy_tests ${STIGMERGY_TEST_SOURCES})
   target_include_directories(stigmergy_tests PRIVATE src tests)
-  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core stigmergy_view_model GTest::gtest GTest::gtest_main)
+  target_link_libraries(stigmergy_tests PRIVATE stigmergy_core GTest::gtest GTest::gtest_main)
+  if(NOT STIGMERGY_TSAN)  # the ThreadSanitizer suite has no test of the viewer's model
+    target_link_libraries(stigmergy_tests PRIVATE stigmergy_view_model)
+  endif()
+  # The tests' own code is built for a quick build, not for speed (-O1, a third less compile time than -O3):
+  # what they test, the core, the command line and the module, is compiled as shipped. The arithmetic is the
+  # same at any level (-ffp-contract=off, no fast-math), so the pinned hashes hold.
+  if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+    set(STIGMERGY_TEST_ONLY_OPTIMISE -O1)
+  endif()
+  target_compile_options(stigmergy_tests PRIVATE ${STIGMERGY_TEST_ONLY_OPTIMISE})
   target_compile_definitions(stigmergy_tests PRIVATE STIGMERGY_BINARY="$<TARGET_FILE:stigmergy>")
   if(TARGET stigmergy_mpi AND STIGMERGY_MPIEXEC)
     # The MPI tests start the binary under mpirun; without MPI they are skipped, saying why.
@@ -192,9 +229,13 @@ if(STIGMERGY_BUILD_TESTS)
   gtest_discover_tests(stigmergy_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
   # The fuzz targets' seed corpora (data/ and fuzz/corpus/, merged from earlier fuzz runs) and every crash a fuzz run ever found, replayed as ordinary tests.
+  add_library(stigmergy_fuzz_replay_main OBJECT fuzz/replay_main.cpp)  # compiled once for the three
+  target_link_libraries(stigmergy_fuzz_replay_main PRIVATE stigmergy_flags)
+  target_compile_options(stigmergy_fuzz_replay_main PRIVATE ${STIGMERGY_TEST_ONLY_OPTIMISE})
   foreach(target scenario network experiment)
-    add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
+    add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp $<TARGET_OBJECTS:stigmergy_fuzz_replay_main>)
     target_link_libraries(fuzz_replay_${target} PRIVATE stigmergy_core)
+    target_compile_options(fuzz_replay_${target} PRIVATE ${STIGMERGY_TEST_ONLY_OPTIMISE})
   endforeach()
   add_test(NAME FuzzReplay.scenario COMMAND fuzz_replay_scenario ${CMAKE_SOURCE_DIR}/data/scenarios
     ${CMAKE_SOURCE_DIR}/fuzz/corpus/scenario    ${CMAKE_SOURCE_DIR}/fuzz/regressions/scenario)

@@ -11,8 +11,9 @@ deps:
 configure: deps
 	@cmake --preset $(PRESET) >/dev/null
 
+# TARGETS: build only these (the sanitizer builds build what their tests run, and no more).
 build: configure
-	@cmake --build --preset $(PRESET) -j $(JOBS)
+	@cmake --build --preset $(PRESET) -j $(JOBS) $(if $(TARGETS),--target $(TARGETS))
 
 # The command line alone, without the test suite and benchmarks (what `make run` and `make study` need).
 app: configure
@@ -46,14 +47,16 @@ bench: build
 # still meets in other tests (reproduce, shards and their merge, a run of a sweep, the full disk's journal,
 # a second identical command): 197 s of the sanitizer suite's 744 s of test time (CI log of 721be34).
 SANITIZE_SKIP := FullDisk.ReproduceKeeps|PaperTomlGivesReproducesFiles|AnArrayOfShardsAndItsMerge|SameCommandTwice|EveryFileExistsWithItsHeader|ARunOfASweepIsExactlyStigmergyRun|AFactorTheModelNeverReads
+# The sanitizer builds leave out the test files none of whose tests they run (CMakeLists.txt lists them).
 sanitize:
-	@$(MAKE) test PRESET=sanitize CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)|$(SANITIZE_SKIP)'"
+	@$(MAKE) test PRESET=sanitize TARGETS="stigmergy_tests fuzz_replay_scenario fuzz_replay_network fuzz_replay_experiment" \
+	  CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)|$(SANITIZE_SKIP)'"
 
 # ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
 # 2 and 8 workers, killed and resumed (reproduce and sweep).
 TSAN_TESTS := RankRunner|ReproduceThreads|ReproduceResume|FilesAreByteIdenticalForOneAndTwoWorkers|PinnedHash|KilledPartWay|StepThreads|SwarmCli
 tsan:
-	@$(MAKE) test PRESET=tsan CTEST_ARGS="-R '$(TSAN_TESTS)'"
+	@$(MAKE) test PRESET=tsan TARGETS=stigmergy_tests CTEST_ARGS="-R '$(TSAN_TESTS)'"
 
 clean:
 	rm -rf build build-debug build-sanitize build-tsan build-fuzz
