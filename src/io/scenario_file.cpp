@@ -46,6 +46,16 @@ void validate_into(const Scenario& s, ProblemList& problems) {
   }
 }
 
+// Reads the file's table `name`, when it has one, with `read`; then reports the keys of it that nothing read.
+template <class Read>
+void read_table(TomlReader& top, const char* name, ProblemList& problems, Read&& read) {
+  if (const toml::table* t = top.table(name)) {
+    TomlReader r(*t, name, problems);
+    read(r);
+    r.reject_unknown();
+  }
+}
+
 }  // namespace
 
 void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& problems, std::string& network_file) {
@@ -55,14 +65,11 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
   top.read("seed", s.seed);
   top.read("network", network_file);
 
-  if (const toml::table* t = top.table("arena")) {
-    TomlReader r(*t, "arena", problems);
+  read_table(top, "arena", problems, [&](TomlReader& r) {
     r.read("width_m", s.arena.width_m);
     r.read("height_m", s.arena.height_m);
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("pucks")) {
-    TomlReader r(*t, "pucks", problems);
+  });
+  read_table(top, "pucks", problems, [&](TomlReader& r) {
     r.read("count", s.pucks.count);
     r.read("radius_m", s.pucks.radius_m);
     std::string layout = to_string(s.pucks.layout);
@@ -70,10 +77,8 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
     if (layout == "grid") s.pucks.layout = PuckLayout::kGrid;
     else if (layout == "random") s.pucks.layout = PuckLayout::kRandom;
     else problems.add("pucks.layout", fmt::format("\"{}\"", layout), "one of grid, random");
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("robots")) {
-    TomlReader r(*t, "robots", problems);
+  });
+  read_table(top, "robots", problems, [&](TomlReader& r) {
     r.read("count", s.robots.count);
     r.read("radius_m", s.robots.radius_m);
     r.read("wheel_base_m", s.robots.wheel_base_m);
@@ -83,10 +88,8 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
       s.robots.initial_poses.clear();
       read_poses(*poses, problems, s.robots.initial_poses);
     }
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("sensors")) {
-    TomlReader r(*t, "sensors", problems);
+  });
+  read_table(top, "sensors", problems, [&](TomlReader& r) {
     if (const toml::array* a = r.array("sector_centres_deg")) {
       if (a->size() != kSectors) {
         problems.add("sensors.sector_centres_deg", fmt::format("{} values", a->size()), "must list 5 angles (S1..S5)");
@@ -100,16 +103,12 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
     }
     r.read("sector_width_deg", s.sensors.sector_width_deg);
     r.read("ir_range_m", s.sensors.ir_range_m);
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("gripper")) {
-    TomlReader r(*t, "gripper", problems);
+  });
+  read_table(top, "gripper", problems, [&](TomlReader& r) {
     r.read("scoop_tolerance_m", s.gripper.scoop_tolerance_m);
     r.read("microswitch_tolerance_m", s.gripper.microswitch_tolerance_m);
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("motion")) {
-    TomlReader r(*t, "motion", problems);
+  });
+  read_table(top, "motion", problems, [&](TomlReader& r) {
     r.read("dt_s", s.motion.dt_s);
     r.read("decision_period_s", s.motion.decision_period_s);
     std::string gains = "critical";
@@ -120,10 +119,8 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
     r.read("k_y", s.motion.gains.k_y);
     r.read("k_theta", s.motion.gains.k_theta);
     r.read("reanchor_distance_m", s.motion.reanchor_distance_m);
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("behaviour")) {
-    TomlReader r(*t, "behaviour", problems);
+  });
+  read_table(top, "behaviour", problems, [&](TomlReader& r) {
     r.read("turn_rate_radps", s.behaviour.turn_rate_radps);
     r.read("extra_turn_max_deg", s.behaviour.extra_turn_max_deg);
     r.read("backup_s", s.behaviour.backup_s);
@@ -132,15 +129,12 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
     r.read("reached_heading_rad", s.behaviour.reached_heading_rad);
     r.read("corner_escape", s.behaviour.corner_escape);
     r.read("random_turn_after_backup", s.behaviour.random_turn_after_backup);
-    r.reject_unknown();
-  }
-  if (const toml::table* t = top.table("measure")) {
-    TomlReader r(*t, "measure", problems);
+  });
+  read_table(top, "measure", problems, [&](TomlReader& r) {
     r.read("cluster_distance_m", s.measure.cluster_distance_m);
     r.read("record_period_s", s.measure.record_period_s);
     r.read("max_minutes", s.measure.max_minutes);
-    r.reject_unknown();
-  }
+  });
   top.reject_unknown();
 }
 
