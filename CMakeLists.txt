@@ -96,12 +96,6 @@ target_compile_definitions(stigmergy_core PUBLIC STIGMERGY_DATA_DIR="${CMAKE_CUR
 # The concentration detectors' loops carry `#pragma omp simd reduction`: -fopenmp-simd honours those pragmas
 # only (no OpenMP runtime, no threads), so that GCC vectorises a count it leaves scalar otherwise (issue 11).
 set_source_files_properties(src/sense/concentration_detectors.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
-# The sanitized Debug build runs the simulation at -O1, AddressSanitizer's own advice: every check is still made
-# (assertions and the invariant checks too: NDEBUG stays unset) and the suite runs several times faster than
-# at -O0. The rest (the command line's code, the tests') stays at -O0, quicker to build.
-if(STIGMERGY_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Debug")
-  target_compile_options(stigmergy_core PRIVATE -O1)
-endif()
 # dlopen of the MPI plugin (in libc since glibc 2.34; named for older ones).
 target_link_libraries(stigmergy_core PRIVATE ${CMAKE_DL_LIBS})
 
