@@ -336,7 +336,10 @@ TEST_F(ViewWindow, ADragOntoAnotherRobotStopsTheScriptWithExit2) {
 TEST_F(ViewWindow, AReplayShowsTheRecordedPosesAtAChosenTime) {
   const fs::path dir = scratch_ / "run";
   ASSERT_TRUE(ran_into(dir, "rules", 4, 2));
-  const CliResult r = view({"--replay", dir.string()}, "seek 73.5\nselect 0\nscreenshot r\nminute 1\nscreenshot s\n");
+  // The pucks' colours are read from a screenshot without the selected robot's sectors, which tint what they
+  // cover.
+  const CliResult r =
+      view({"--replay", dir.string()}, "seek 73.5\nselect 0\nscreenshot r\nselect none\nscreenshot p\nminute 1\nscreenshot s\n");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(state("r")["mode"], "replay");
   EXPECT_DOUBLE_EQ(state("r")["time_s"].get<double>(), 73.0);
@@ -361,7 +364,9 @@ TEST_F(ViewWindow, AReplayShowsTheRecordedPosesAtAChosenTime) {
   const view::Recording rec(dir.string());
   World w;
   rec.world_at(rec.frame_at(73.0), w);
-  EXPECT_GE(expect_world_pixels(viewer_pixels(png, state("r")), Placement(state("r")).ppm, rec.scenario(), w), 25);
+  const Png unselected(shot("p"));
+  EXPECT_GE(expect_world_pixels(viewer_pixels(unselected, state("p")), Placement(state("p")).ppm, rec.scenario(), w),
+            25);
 }
 
 TEST_F(ViewWindow, AWindowNeedsADisplay) {

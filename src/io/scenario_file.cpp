@@ -105,7 +105,12 @@ void read_scenario_keys(const toml::table& root, Scenario& s, ProblemList& probl
     r.read("ir_range_m", s.sensors.ir_range_m);
   });
   read_table(top, "gripper", problems, [&](TomlReader& r) {
+    std::string capture = to_string(s.gripper.capture);
+    r.read("capture", capture);
+    if (!parse_capture(capture, s.gripper.capture))
+      problems.add("gripper.capture", fmt::format("\"{}\"", capture), "one of mouth, window");
     r.read("scoop_tolerance_m", s.gripper.scoop_tolerance_m);
+    r.read("mouth_half_width_m", s.gripper.mouth_half_width_m);
     r.read("microswitch_tolerance_m", s.gripper.microswitch_tolerance_m);
   });
   read_table(top, "motion", problems, [&](TomlReader& r) {
