@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <regex>
-#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -19,6 +18,7 @@
 #include "stigmergy/error.hpp"
 #include "stigmergy/outputs.hpp"
 #include "stigmergy/render.hpp"
+#include "stigmergy/run_record.hpp"
 
 namespace stigmergy {
 
@@ -209,18 +209,6 @@ std::string csv_table(const Csv& csv) {
   return out + "</tbody></table></div>\n";
 }
 
-// The snapshots of the directory, by minute.
-std::vector<int> snapshot_minutes(const fs::path& dir) {
-  static const std::regex kSnapshot(R"(snapshot-(\d+)\.(png|svg))");
-  std::set<int> minutes;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, kSnapshot)) minutes.insert(std::stoi(m[1].str()));
-  }
-  return {minutes.begin(), minutes.end()};
-}
-
 // The replay's data from minutes.csv, trajectory.csv and puck_events.csv, or null when there is no
 // trajectory (a run recorded without one).
 nlohmann::ordered_json replay_data(const fs::path& dir, const Scenario& s) {
@@ -340,9 +328,9 @@ std::string run_report(const fs::path& dir) {
     body += fmt::format("<tr><th>{}</th><td class=\"num\">{}</td></tr>\n", escape(key), escape(value));
   };
   row("outcome", outcome);
-  for (const char* key :
-       {"controller", "robots", "seed", "minutes_to_single_cluster", "minutes_recorded", "final_clusters",
-        "final_largest_cluster", "pickups", "drops", "wall_contacts", "robot_contacts", "steps"})
+  std::vector<std::string> keys{"controller", "robots", "seed"};
+  for (const OutcomeField& f : outcome_fields()) keys.emplace_back(f.name);
+  for (const std::string& key : keys)
     if (run.contains(key))
       row(key, run[key].is_string() ? run[key].get<std::string>()
                : run[key].is_null() ? std::string("not reached (censored)")
@@ -356,7 +344,7 @@ std::string run_report(const fs::path& dir) {
       !curves.empty())
     body += "<h2>Curves</h2>\n" + curves;
 
-  const std::vector<int> shots = snapshot_minutes(dir);
+  const std::vector<int> shots = snapshot_minutes_in(dir.string(), {ImageFormat::kPng, ImageFormat::kSvg});
   if (!shots.empty()) {
     body += "<h2>Snapshots</h2>\n<div class=\"snapshots\">\n";
     for (int m : shots) {

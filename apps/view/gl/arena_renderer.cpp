@@ -16,31 +16,20 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Below these sizes on screen a puck or a robot is drawn bigger, so that a swarm seen whole stays visible.
 constexpr double kMinPuckPx = 0.75;  // at least the pixel the centre is in
 constexpr double kMinRobotPx = 2.0;
-constexpr double kWallPx = 4.0;
 // Pucks up to this radius on screen are drawn by the processor into one image (their halos too): a software
 // rasteriser spends microseconds on every primitive, and 100,000 pucks seen whole are a few pixels each.
 constexpr double kSplatMaxPx = 4.0;
 constexpr double kSplatRobotPx = 6.0;  // and robots up to this radius
 
-// The snapshot's colours that render.hpp does not export (src/render/snapshot.cpp).
-constexpr Rgb kWallColour{47, 47, 47};
-constexpr Rgb kRobotOutline{43, 52, 64};
-constexpr Rgb kGripperColour{61, 70, 80};
-constexpr Rgb kSingletonOutline{107, 107, 107};
-constexpr Rgb kIrIdle{70, 130, 180};
-constexpr Rgb kIrSeeing{214, 39, 40};
-constexpr Rgb kConcentrationColour{120, 100, 60};
+// The viewer's own colours; the rest are the scene style's (stigmergy/scene_style.hpp), the snapshots' too.
 constexpr Rgb kSelectionColour{255, 140, 0};
 constexpr Rgb kGoalColour{44, 160, 44};
-constexpr Rgb kTrailColour{43, 52, 64};
+constexpr Rgb kTrailColour = kRobotOutline;
 
 struct Rgba8 {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
 };
 Rgba8 rgba(Rgb c, double alpha = 1.0) { return {c.r, c.g, c.b, static_cast<std::uint8_t>(std::lround(alpha * 255))}; }
-Rgb darker(Rgb c, double f) {
-  return {static_cast<std::uint8_t>(c.r * f), static_cast<std::uint8_t>(c.g * f), static_cast<std::uint8_t>(c.b * f)};
-}
 
 struct DiscInstance {
   float x, y;
@@ -61,14 +50,19 @@ uniform vec2 u_offset;
 vec4 project(vec2 p_m) { return vec4(p_m * u_scale + u_offset, 0.0, 1.0); }
 )";
 
-constexpr const char* kDiscVertex = R"(
+// What the instanced shaders (discs and robots) share: each instance is a quad of corners around its centre
+// (metres), or one point when the driver draws points that big.
+constexpr const char* kInstanced = R"(
 layout(location = 0) in vec2 a_corner;
 layout(location = 1) in vec2 a_centre;
+uniform bool u_points;
+)";
+
+constexpr const char* kDiscVertex = R"(
 layout(location = 2) in vec4 a_fill;
 layout(location = 3) in vec4 a_outline;
 layout(location = 4) in float a_lift_px;
 uniform float u_radius_m, u_min_px, u_ppm;
-uniform bool u_points;
 out vec2 v_local_px;
 out vec4 v_fill;
 out vec4 v_outline;
@@ -109,16 +103,13 @@ void main() {
 )";
 
 // A robot in its own frame (x forward, y to the left), as draw_robot in snapshot.cpp: the body with its
-// outline, the heading from 0.3 R to 0.92 R, the held puck at the scoop centre g, and the U-shaped gripper
-// around g open to the front, on top.
+// outline, the heading, the held puck at the scoop centre g, and the U-shaped gripper around g open to the
+// front, on top; its proportions are the scene style's (robot_shape_glsl).
 constexpr const char* kRobotVertex = R"(
-layout(location = 0) in vec2 a_corner;
-layout(location = 1) in vec2 a_centre;
 layout(location = 2) in vec2 a_heading;
 layout(location = 3) in float a_flags;
 uniform vec4 u_geom;  // R, r_puck, scoop reach, gripper half gap
 uniform float u_ppm, u_min_px;
-uniform bool u_points;
 out vec2 v_local_m;
 flat out float v_k;
 flat out float v_flags;
@@ -132,13 +123,13 @@ void main() {
   v_heading = a_heading;
   if (u_points) {
     // One point per robot, a square around its centre wide enough for the gripper in any direction.
-    float reach = gx + 0.8 * rp + m;
+    float reach = gx + kGripperArm * rp + m;
     gl_Position = project(a_centre);
     gl_PointSize = 2.0 * reach * k * u_ppm;
     v_local_m = vec2(0.0);
     return;
   }
-  vec2 lo = vec2(-R - m, -max(R, hg) - m), hi = vec2(gx + 0.8 * rp + m, max(R, hg) + m);
+  vec2 lo = vec2(-R - m, -max(R, hg) - m), hi = vec2(gx + kGripperArm * rp + m, max(R, hg) + m);
   vec2 local = mix(lo, hi, a_corner * 0.5 + 0.5);
   vec2 world = a_centre + k * vec2(a_heading.x * local.x - a_heading.y * local.y,
                                    a_heading.y * local.x + a_heading.x * local.y);
@@ -168,10 +159,10 @@ void main() {
   vec2 p = v_local_m;
   if (u_points) {
     float m = 3.0 / (u_ppm * v_k);
-    vec2 q = (gl_PointCoord * 2.0 - 1.0) * vec2(1.0, -1.0) * (gx + 0.8 * rp + m);  // y up, as the arena
+    vec2 q = (gl_PointCoord * 2.0 - 1.0) * vec2(1.0, -1.0) * (gx + kGripperArm * rp + m);  // y up, as the arena
     p = vec2(v_heading.x * q.x + v_heading.y * q.y, -v_heading.y * q.x + v_heading.x * q.y);
   }
-  float arm = 0.8 * rp;
+  float arm = kGripperArm * rp;
   float du = p.x >= gx ? min(segment(p, vec2(gx, hg), vec2(gx + arm, hg)), segment(p, vec2(gx, -hg), vec2(gx + arm, -hg)))
                        : abs(length(p - vec2(gx, 0.0)) - hg);
   bool holding = mod(v_flags, 2.0) >= 1.0;
@@ -180,7 +171,7 @@ void main() {
   vec3 c;
   if (du <= 1.5 * px) c = u_gripper;
   else if (holding && dp <= rp) c = dp > rp - 1.0 * px ? u_puck_outline : u_puck;
-  else if (segment(p, vec2(0.3 * R, 0.0), vec2(0.92 * R, 0.0)) <= 1.1 * px) c = u_outline;
+  else if (segment(p, vec2(kHeadingFrom * R, 0.0), vec2(kHeadingTo * R, 0.0)) <= 1.1 * px) c = u_outline;
   else if (r <= R - 0.8 * px) c = u_body;
   else if (r <= R + 0.8 * px) c = u_outline;
   else discard;
@@ -269,24 +260,38 @@ out vec4 o_colour;
 void main() { o_colour = v_colour; }
 )";
 
+// Throws with the driver's log unless `status` of the shader or program `id` is set (glGetShaderiv with
+// glGetShaderInfoLog, or glGetProgramiv with glGetProgramInfoLog).
+template <class GetIv, class GetLog>
+void check_built(GLuint id, GLenum status, GetIv get_iv, GetLog get_log, const std::string& failure) {
+  GLint ok = 0;
+  get_iv(id, status, &ok);
+  if (ok) return;
+  char log[2048];
+  get_log(id, sizeof log, nullptr, log);
+  throw std::runtime_error(fmt::format("OpenGL: {}: {}", failure, log));
+}
+
 GLuint compile(GLenum kind, const std::string& source, const char* name) {
   const GLuint shader = glCreateShader(kind);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(fmt::format("OpenGL: the {} shader does not compile: {}", name, log));
-  }
+  check_built(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog,
+              fmt::format("the {} shader does not compile", name));
   return shader;
 }
 
-GLuint link(const char* vertex, const char* fragment, const char* name, bool projection) {
-  const std::string header = "#version 330 core\n";
-  const GLuint vs = compile(GL_VERTEX_SHADER, header + (projection ? kProjection : "") + vertex, name);
+// The scene style's proportions of a robot, as every shader sees them (the processor's drawing reads the same).
+std::string robot_shape_glsl() {
+  return fmt::format("const float kHeadingFrom = {:.6f}, kHeadingTo = {:.6f}, kGripperArm = {:.6f};\n", kHeadingFrom,
+                     kHeadingTo, kGripperArm);
+}
+
+// `prelude`: what the vertex shader takes from kProjection and kInstanced.
+GLuint link(const char* vertex, const char* fragment, const char* name, const std::string& prelude) {
+  const std::string header = "#version 330 core\n" + robot_shape_glsl();
+  const GLuint vs = compile(GL_VERTEX_SHADER, header + prelude + vertex, name);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, header + fragment, name);
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
@@ -294,13 +299,8 @@ GLuint link(const char* vertex, const char* fragment, const char* name, bool pro
   glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    throw std::runtime_error(fmt::format("OpenGL: the {} program does not link: {}", name, log));
-  }
+  check_built(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog,
+              fmt::format("the {} program does not link", name));
   return program;
 }
 
@@ -339,40 +339,21 @@ void rect(std::vector<SolidVertex>& out, double x0, double y0, double x1, double
 }  // namespace
 
 ArenaRenderer::ArenaRenderer() {
-  disc_.id = link(kDiscVertex, kDiscFragment, "disc", true);
-  robot_.id = link(kRobotVertex, kRobotFragment, "robot", true);
-  trail_.id = link(kTrailVertex, kTrailFragment, "trail", true);
-  solid_.id = link(kSolidVertex, kSolidFragment, "solid", true);
-  image_.id = link(kImageVertex, kImageFragment, "image", false);
-  image_rect_ = glGetUniformLocation(image_.id, "u_rect");
-  image_tex_ = glGetUniformLocation(image_.id, "u_image");
+  const std::string instanced_prelude = std::string(kProjection) + kInstanced;
+  disc_.id = link(kDiscVertex, kDiscFragment, "disc", instanced_prelude);
+  robot_.id = link(kRobotVertex, kRobotFragment, "robot", instanced_prelude);
+  trail_.id = link(kTrailVertex, kTrailFragment, "trail", kProjection);
+  solid_.id = link(kSolidVertex, kSolidFragment, "solid", kProjection);
+  image_.id = link(kImageVertex, kImageFragment, "image", "");
   glGenTextures(1, &image_tex_id_);
   glBindTexture(GL_TEXTURE_2D, image_tex_id_);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  for (Program* p : {&disc_, &robot_, &trail_, &solid_}) {
-    p->scale = glGetUniformLocation(p->id, "u_scale");
-    p->offset = glGetUniformLocation(p->id, "u_offset");
-  }
-  disc_radius_ = glGetUniformLocation(disc_.id, "u_radius_m");
-  disc_min_px_ = glGetUniformLocation(disc_.id, "u_min_px");
-  disc_outline_px_ = glGetUniformLocation(disc_.id, "u_outline_px");
-  disc_ppm_ = glGetUniformLocation(disc_.id, "u_ppm");
-  disc_points_ = glGetUniformLocation(disc_.id, "u_points");
-  robot_points_ = glGetUniformLocation(robot_.id, "u_points");
   GLfloat range[2] = {1.0f, 1.0f};
   glGetFloatv(GL_POINT_SIZE_RANGE, range);
   max_point_px_ = range[1];
-  robot_geom_ = glGetUniformLocation(robot_.id, "u_geom");
-  robot_ppm_ = glGetUniformLocation(robot_.id, "u_ppm");
-  robot_min_px_ = glGetUniformLocation(robot_.id, "u_min_px");
-  trail_robots_ = glGetUniformLocation(trail_.id, "u_robots");
-  trail_slots_ = glGetUniformLocation(trail_.id, "u_slots");
-  trail_head_ = glGetUniformLocation(trail_.id, "u_head");
-  trail_count_ = glGetUniformLocation(trail_.id, "u_count");
-  trail_tex_ = glGetUniformLocation(trail_.id, "u_xy");
 
   const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
   glGenBuffers(1, &quad_vbo_);
@@ -390,21 +371,21 @@ ArenaRenderer::ArenaRenderer() {
     glVertexAttribDivisor(index, 1);
   };
 
-  glGenVertexArrays(1, &disc_vao_);
-  glBindVertexArray(disc_vao_);
-  corner();
-  glGenBuffers(1, &disc_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, disc_vbo_);
+  // A vertex array of the quad's corners and a buffer of per-instance attributes, bound for their layout.
+  auto instanced = [&](GLuint& vao, GLuint& vbo) {
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    corner();
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  };
+  instanced(disc_vao_, disc_vbo_);
   attribute(1, 2, GL_FLOAT, GL_FALSE, sizeof(DiscInstance), offsetof(DiscInstance, x));
   attribute(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(DiscInstance), offsetof(DiscInstance, fill));
   attribute(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(DiscInstance), offsetof(DiscInstance, outline));
   attribute(4, 1, GL_FLOAT, GL_FALSE, sizeof(DiscInstance), offsetof(DiscInstance, lift_px));
 
-  glGenVertexArrays(1, &robot_vao_);
-  glBindVertexArray(robot_vao_);
-  corner();
-  glGenBuffers(1, &robot_vbo_);
-  glBindBuffer(GL_ARRAY_BUFFER, robot_vbo_);
+  instanced(robot_vao_, robot_vbo_);
   attribute(1, 2, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, x));
   attribute(2, 2, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, c));
   attribute(3, 1, GL_FLOAT, GL_FALSE, sizeof(RobotInstance), offsetof(RobotInstance, flags));
@@ -441,6 +422,16 @@ void ArenaRenderer::upload(GLuint buffer, const void* data, std::size_t bytes, s
   if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
 }
 
+void ArenaRenderer::draw_instances(GLuint vao, GLuint vbo, const void* data, std::size_t count, std::size_t bytes,
+                                   std::size_t& capacity, bool points) {
+  upload(vbo, data, count * bytes, capacity);
+  glBindVertexArray(vao);
+  if (points)
+    glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(count));
+  else
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(count));
+}
+
 void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& pucks, const Trails* trails,
                          const ViewTransform& view, int fb_w, int fb_h, const DrawOptions& options) {
   const double ppm = view.px_per_m;
@@ -450,8 +441,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       static_cast<float>(1.0 - 2.0 * (view.viewport_y + 0.5 * view.viewport_h + view.centre_y_m * ppm) / fb_h);
   auto use = [&](const Program& p) {
     glUseProgram(p.id);
-    glUniform2f(p.scale, sx, sy);
-    glUniform2f(p.offset, ox, oy);
+    glUniform2f(p.uniform("u_scale"), sx, sy);
+    glUniform2f(p.uniform("u_offset"), ox, oy);
   };
   const int vx = static_cast<int>(view.viewport_x), vw = static_cast<int>(view.viewport_w);
   const int vy_gl = fb_h - static_cast<int>(view.viewport_y + view.viewport_h), vh = static_cast<int>(view.viewport_h);
@@ -519,17 +510,12 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     use(disc_);
     const double size_px = 2.0 * (std::max(radius_m * ppm, min_px) + 1.0);
     const bool points = size_px <= max_point_px_;
-    glUniform1i(disc_points_, points ? 1 : 0);
-    glUniform1f(disc_radius_, static_cast<float>(radius_m));
-    glUniform1f(disc_min_px_, static_cast<float>(min_px));
-    glUniform1f(disc_ppm_, static_cast<float>(ppm));
-    glUniform1f(disc_outline_px_, static_cast<float>(outline_px));
-    upload(disc_vbo_, d.data(), d.size() * sizeof(DiscInstance), disc_capacity_);
-    glBindVertexArray(disc_vao_);
-    if (points)
-      glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(d.size()));
-    else
-      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(d.size()));
+    glUniform1i(disc_.uniform("u_points"), points ? 1 : 0);
+    glUniform1f(disc_.uniform("u_radius_m"), static_cast<float>(radius_m));
+    glUniform1f(disc_.uniform("u_min_px"), static_cast<float>(min_px));
+    glUniform1f(disc_.uniform("u_ppm"), static_cast<float>(ppm));
+    glUniform1f(disc_.uniform("u_outline_px"), static_cast<float>(outline_px));
+    draw_instances(disc_vao_, disc_vbo_, d.data(), d.size(), sizeof(DiscInstance), disc_capacity_, points);
   };
   // Only what can be seen is sent: at a close zoom most of a big arena is off screen.
   const double x_lo = view.x_m(view.viewport_x), x_hi = view.x_m(view.viewport_x + view.viewport_w);
@@ -554,8 +540,9 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     } else {
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, iw, ih, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
     }
-    glUniform1i(image_tex_, 0);
-    glUniform4f(image_rect_, static_cast<float>(2.0 * vx / fb_w - 1.0), static_cast<float>(2.0 * vy_gl / fb_h - 1.0),
+    glUniform1i(image_.uniform("u_image"), 0);
+    glUniform4f(image_.uniform("u_rect"), static_cast<float>(2.0 * vx / fb_w - 1.0),
+                static_cast<float>(2.0 * vy_gl / fb_h - 1.0),
                 static_cast<float>(2.0 * (vx + vw) / fb_w - 1.0), static_cast<float>(2.0 * (vy_gl + vh) / fb_h - 1.0));
     glBindVertexArray(disc_vao_);  // its first attribute is the quad's corners
     glDrawArrays(GL_TRIANGLES, 0, 6);
@@ -576,12 +563,12 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       glActiveTexture(GL_TEXTURE0);
       glBindTexture(GL_TEXTURE_BUFFER, trail_tex_id_);
       glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, trail_tbo_);
-      glUniform1i(trail_tex_, 0);
-      glUniform1i(trail_robots_, trails->robots);
-      glUniform1i(trail_slots_, trails->slots);
-      glUniform1i(trail_head_, trails->head);
-      glUniform1i(trail_count_, trails->filled);
-      set_rgb(glGetUniformLocation(trail_.id, "u_colour"), kTrailColour);
+      glUniform1i(trail_.uniform("u_xy"), 0);
+      glUniform1i(trail_.uniform("u_robots"), trails->robots);
+      glUniform1i(trail_.uniform("u_slots"), trails->slots);
+      glUniform1i(trail_.uniform("u_head"), trails->head);
+      glUniform1i(trail_.uniform("u_count"), trails->filled);
+      set_rgb(trail_.uniform("u_colour"), kTrailColour);
       glBindVertexArray(trail_vao_);
       glDrawArrays(GL_LINES, 0, 2 * (trails->filled - 1) * trails->robots);
       glDisable(GL_BLEND);
@@ -603,8 +590,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     }
     for (const PuckDraw& d : pucks.floor) {
       if (!visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
-      const Rgb fill = puck_colour(d.colour);
-      const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+      const Rgb fill = cluster_colour(d.colour);
+      const Rgb edge = puck_outline(fill);
       const double lift = kStackLiftPx * d.lift;
       splat(pixels_, iw, ih, view.x_px(w.puck_x[d.puck]) - ox_px + lift, view.y_px(w.puck_y[d.puck]) - oy_px - lift,
             puck_px, packed(fill), packed(edge), puck_px >= 3.0 ? 1.0 : 0.0);
@@ -626,8 +613,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
     discs.clear();
     for (const PuckDraw& d : pucks.floor) {
       if (!visible(w.puck_x[d.puck], w.puck_y[d.puck], puck_margin)) continue;
-      const Rgb fill = puck_colour(d.colour);
-      const Rgb edge = d.colour < 0 ? kSingletonOutline : darker(fill, 0.62);
+      const Rgb fill = cluster_colour(d.colour);
+      const Rgb edge = puck_outline(fill);
       discs.push_back({static_cast<float>(w.puck_x[d.puck]), static_cast<float>(w.puck_y[d.puck]), rgba(fill),
                        rgba(edge), static_cast<float>(kStackLiftPx * d.lift)});
     }
@@ -669,14 +656,14 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   std::vector<RobotInstance> robots;
   robots.reserve(w.robots.size());
   const double robot_k = std::max(1.0, kMinRobotPx / (s.robots.radius_m * ppm));
-  const double robot_reach = robot_k * (w.derived.scoop_reach_m + 0.8 * rp) + 3.0 * px;
+  const double robot_reach = robot_k * (w.derived.scoop_reach_m + kGripperArm * rp) + 3.0 * px;
   const double robot_px = robot_k * s.robots.radius_m * ppm;
   if (robot_px <= kSplatRobotPx) {
     // Far out: every robot into an image by the processor, its parts as the robot shader draws them.
     const int iw = vw, ih = vh;
     pixels_.assign(static_cast<std::size_t>(iw) * ih, 0u);
     const double scale = robot_k * ppm;  // pixels per metre of the robot's own geometry
-    const double g = w.derived.scoop_reach_m * scale, hg = (rp + 0.0025) * scale, arm = 0.8 * rp * scale;
+    const double g = w.derived.scoop_reach_m * scale, hg = (rp + kGripperGapM) * scale, arm = kGripperArm * rp * scale;
     const std::uint32_t body = packed(kRobotColour), outline = packed(kRobotOutline), grip = packed(kGripperColour);
     auto plot = [&](double x, double y, std::uint32_t c) {
       const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
@@ -689,7 +676,8 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
       // The body's outline band of 1.6 px, thinner on a tiny robot so that its body still shows.
       const double band = std::min(1.6, 0.3 * robot_px);
       splat(pixels_, iw, ih, cx, cy, robot_px + 0.5 * band, body, outline, band);
-      for (double d = 0.3 * robot_px; d <= 0.92 * robot_px; d += 0.5) plot(cx + ux * d, cy + uy * d, outline);
+      for (double d = kHeadingFrom * robot_px; d <= kHeadingTo * robot_px; d += 0.5)
+        plot(cx + ux * d, cy + uy * d, outline);
       const double gx = cx + ux * g, gy = cy + uy * g;
       if (r.held_puck >= 0)
         splat(pixels_, iw, ih, gx, gy, rp * scale, packed(kSingletonColour), packed(kSingletonOutline),
@@ -711,22 +699,18 @@ void ArenaRenderer::draw(const Scenario& s, const World& w, const PuckScene& puc
   if (!robots.empty()) {
     use(robot_);
     const bool points = 2.0 * robot_reach * ppm <= max_point_px_;
-    glUniform1i(robot_points_, points ? 1 : 0);
-    glUniform4f(robot_geom_, static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
-                static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + 0.0025));
-    glUniform1f(robot_ppm_, static_cast<float>(ppm));
-    glUniform1f(robot_min_px_, static_cast<float>(kMinRobotPx));
-    set_rgb(glGetUniformLocation(robot_.id, "u_body"), kRobotColour);
-    set_rgb(glGetUniformLocation(robot_.id, "u_outline"), kRobotOutline);
-    set_rgb(glGetUniformLocation(robot_.id, "u_gripper"), kGripperColour);
-    set_rgb(glGetUniformLocation(robot_.id, "u_puck"), kSingletonColour);
-    set_rgb(glGetUniformLocation(robot_.id, "u_puck_outline"), kSingletonOutline);
-    upload(robot_vbo_, robots.data(), robots.size() * sizeof(RobotInstance), robot_capacity_);
-    glBindVertexArray(robot_vao_);
-    if (points)
-      glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(robots.size()));
-    else
-      glDrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(robots.size()));
+    glUniform1i(robot_.uniform("u_points"), points ? 1 : 0);
+    glUniform4f(robot_.uniform("u_geom"), static_cast<float>(s.robots.radius_m), static_cast<float>(rp),
+                static_cast<float>(w.derived.scoop_reach_m), static_cast<float>(rp + kGripperGapM));
+    glUniform1f(robot_.uniform("u_ppm"), static_cast<float>(ppm));
+    glUniform1f(robot_.uniform("u_min_px"), static_cast<float>(kMinRobotPx));
+    set_rgb(robot_.uniform("u_body"), kRobotColour);
+    set_rgb(robot_.uniform("u_outline"), kRobotOutline);
+    set_rgb(robot_.uniform("u_gripper"), kGripperColour);
+    set_rgb(robot_.uniform("u_puck"), kSingletonColour);
+    set_rgb(robot_.uniform("u_puck_outline"), kSingletonOutline);
+    draw_instances(robot_vao_, robot_vbo_, robots.data(), robots.size(), sizeof(RobotInstance), robot_capacity_,
+                   points);
   }
 
   // The selected robot's ring.
