@@ -17,12 +17,6 @@ namespace stigmergy {
 
 namespace {
 
-constexpr int kMaxReplicates = 100000;
-constexpr int kMaxFactors = 64;
-constexpr int kMaxLevels = 10000;
-constexpr int kMaxTrajectories = 10000;
-constexpr long long kMaxRuns = 10000000;  // ten million runs: days of a cluster, far beyond one machine
-
 // Checks one value of a factor by setting it over the base scenario: the messages of a scenario file's key,
 // naming the experiment file and the value's line.
 void check_value(const Experiment& e, const std::string& key, const KeyValue& value, int line, ProblemList& problems) {
