@@ -2,6 +2,8 @@
 // own runs, with seeds apart from the calibration's), the calibration is run on them, and the true value lies in
 // the posterior's 90% interval for the parameter the targets identify, while a parameter they cannot see (the
 // immune network's alpha, which Rules 1-5 never read) keeps its prior's spread. Small: 20 simulated minutes.
+// The identified parameter is the scoop tolerance: under issue 22's capture model the time of two rules robots
+// hardly depends on their speed (docs/sensitivity.md, section 3), but falls steeply with the tolerance.
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -20,15 +22,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTrueSpeed = 0.07;
+constexpr double kTrueScoop = 0.012;
 constexpr int kDataRuns = 8;
 
-TEST(CalibrationRecovery, TheTrueSpeedLiesInThePosteriorsNinetyPercentInterval) {
-  // The data: Rules 1-5, two robots, at 0.07 m/s; the median curve at 10 and 20 minutes and its largest cluster.
+TEST(CalibrationRecovery, TheTrueScoopToleranceLiesInThePosteriorsNinetyPercentInterval) {
+  // The data: Rules 1-5, two robots, a scoop tolerance of 12 mm; the median curve at 10 and 20 minutes and its
+  // largest cluster.
   Scenario truth = paper_scenario();
   truth.controller = "rules";
   truth.robots.count = 2;
-  truth.robots.speed_mps = kTrueSpeed;
+  truth.gripper.scoop_tolerance_m = kTrueScoop;
   truth.measure.max_minutes = 20;
   std::vector<double> clusters_10, clusters_20, largest_20;
   for (int r = 0; r < kDataRuns; ++r) {
@@ -42,7 +45,7 @@ TEST(CalibrationRecovery, TheTrueSpeedLiesInThePosteriorsNinetyPercentInterval) 
   const std::string text = fmt::format(
       "name = \"recovery\"\nseed = 2\nreplicates = 3\nmax_minutes = 20\n"
       "[abc]\npopulation = 16\ngenerations = 3\nquantile = 0.5\nmin_acceptance = 0.05\n"
-      "[[parameter]]\nkey = \"robots.speed_mps\"\nrange = {{ from = 0.03, to = 0.11 }}\n"
+      "[[parameter]]\nkey = \"gripper.scoop_tolerance_m\"\nrange = {{ from = 0.0075, to = 0.0225 }}\n"
       "[[parameter]]\nkey = \"network.alpha\"\nrange = {{ from = 1.0, to = 3.0 }}\n"
       "[[target]]\nname = \"clusters-10\"\nstatistic = \"clusters_at\"\nsetting = {{ controller = \"rules\", robots = 2 }}\n"
       "minute = 10\nobserved = {}\nscale = 2\n"
@@ -82,18 +85,18 @@ TEST(CalibrationRecovery, TheTrueSpeedLiesInThePosteriorsNinetyPercentInterval) 
   SCOPED_TRACE(read_whole_file((out / "posterior_summary.csv").string()));
   const int q05 = summary.column("q05"), q95 = summary.column("q95"), sd = summary.column("sd");
   // A uniform prior's standard deviation: its width over sqrt(12).
-  const double speed_prior_sd = (0.11 - 0.03) / std::sqrt(12.0), alpha_prior_sd = (3.0 - 1.0) / std::sqrt(12.0);
-  // The speed: identified (its posterior well narrower than its prior), the truth inside the 90% interval.
-  EXPECT_LE(summary.number(0, q05), kTrueSpeed) << text;
-  EXPECT_GE(summary.number(0, q95), kTrueSpeed) << text;
-  EXPECT_LT(summary.number(0, sd), 0.75 * speed_prior_sd);
+  const double scoop_prior_sd = (0.0225 - 0.0075) / std::sqrt(12.0), alpha_prior_sd = (3.0 - 1.0) / std::sqrt(12.0);
+  // The scoop tolerance: identified (its posterior well narrower than its prior), the truth inside the 90% interval.
+  EXPECT_LE(summary.number(0, q05), kTrueScoop) << text;
+  EXPECT_GE(summary.number(0, q95), kTrueScoop) << text;
+  EXPECT_LT(summary.number(0, sd), 0.75 * scoop_prior_sd);
   // alpha: the rules never read it, so with common random numbers it changes no bit of any run; its posterior is
   // its prior.
   EXPECT_GT(summary.number(1, sd), 0.75 * alpha_prior_sd);
   // calibrated.toml reads back with both values; alpha through the network file written beside it.
   const Scenario calibrated = load_scenario((out / "calibrated.toml").string());
   const int value = summary.column("calibrated");
-  EXPECT_EQ(calibrated.robots.speed_mps, summary.number(0, value));
+  EXPECT_EQ(calibrated.gripper.scoop_tolerance_m, summary.number(0, value));
   EXPECT_EQ(calibrated.network.alpha, summary.number(1, value));
   EXPECT_TRUE(fs::exists(out / "calibrated-network.toml"));
   fs::remove_all(out);
