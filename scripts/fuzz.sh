@@ -12,10 +12,10 @@ seconds=${FUZZ_SECONDS:-60}
 # reach (with -max_len=4096 both were missed).
 max_len=${FUZZ_MAX_LEN:-65536}
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "${JOBS:-2}" --target fuzz_scenario fuzz_network fuzz_experiment fuzz_journal
+cmake --build --preset fuzz -j "${JOBS:-2}" --target fuzz_scenario fuzz_network fuzz_experiment fuzz_calibration fuzz_journal
 mkdir -p build-fuzz/crashes
 total=0
-for target in scenario network experiment journal; do
+for target in scenario network experiment calibration journal; do
   corpus=build-fuzz/corpus-$target
   mkdir -p "$corpus"
   dict=-dict=fuzz/toml.dict
@@ -23,6 +23,7 @@ for target in scenario network experiment journal; do
     scenario) cp data/scenarios/*.toml "$corpus"/ ;;
     network) cp data/networks/*.toml "$corpus"/ ;;
     experiment) cp data/experiments/*.toml "$corpus"/ ;;
+    calibration) cp data/calibrations/*.toml "$corpus"/ ;;
     journal) dict=-dict=fuzz/journal.dict ;;
   esac
   cp fuzz/corpus/$target/* "$corpus"/

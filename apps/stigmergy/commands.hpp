@@ -22,8 +22,9 @@ Action add_reproduce_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
 Action add_merge_command(CLI::App& app);
+Action add_calibrate_command(CLI::App& app);
 
-// The MPI job this process is a rank of, for sweep and reproduce under mpirun or srun (main.cpp joins it
+// The MPI job this process is a rank of, for sweep, reproduce and calibrate under mpirun or srun (main.cpp joins it
 // before the command runs); null otherwise.
 MpiJob* current_mpi_job();
 // argv: the command line as typed, handed on to stigmergy-view.
@@ -32,6 +33,8 @@ Action add_view_command(CLI::App& app, int argc, char** argv);
 // --threads T (run, bench): the threads each step is spread over; checked by check_threads (bad input:
 // outside [1, kMaxThreads]).
 void add_threads_option(CLI::App& app, int& threads);
+// --jobs J (reproduce, sweep, calibrate): runs at once in this process, one worker thread each.
+void add_jobs_option(CLI::App& app, int& jobs);
 void check_threads(int threads);
 
 // Options that shape a scenario, shared by the subcommands: the file first, then the overrides.

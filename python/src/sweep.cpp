@@ -4,7 +4,6 @@
 // package's stigmergy.sweep() reads the files it writes into DataFrames (python/stigmergy/_sweep.py).
 #include <pybind11/stl.h>
 
-#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -68,40 +67,22 @@ py::dict run_sweep(const py::object& experiment, int jobs, const std::string& ou
   o.resume = resume;
   o.force = force;
   o.check_invariants = check_invariants.is_none() ? kInvariantsByDefault : check_invariants.cast<bool>();
-  // Ctrl-C: Python's handlers run only with the GIL; the progress callback (on this thread, every 0.1 s)
-  // checks them and stops the workers, which keep every finished run in the journal.
-  std::atomic<bool> stop{false};
-  std::optional<py::error_already_set> interrupted;
-  o.stop = &stop;
+  EngineInterrupt interrupt;  // Ctrl-C
+  o.stop = interrupt.flag();
   o.progress_period_s = 0.1;
-  o.on_progress = [&](const SweepProgress&) {
-    if (stop) return;
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) {
-      interrupted.emplace();
-      stop = true;
-    }
-  };
+  o.on_progress = [&](const SweepProgress&) { interrupt.poll(); };
   SweepOutcome outcome;
   {
     py::gil_scoped_release nogil;
     outcome = sweep(o);
   }
-  if (interrupted) {
-    interrupted->restore();
-    throw py::error_already_set();
-  }
-  py::dict d;
-  d["name"] = o.experiment.name;
-  d["report"] = o.experiment.report == ReportKind::kSweep ? "sweep" : "reproduce";
-  d["complete"] = outcome.complete;
-  d["points"] = outcome.points;
-  d["total_runs"] = outcome.total_runs;
-  d["resumed_runs"] = outcome.resumed_runs;
-  d["computed_runs"] = outcome.computed_runs;
-  d["wall_s"] = outcome.wall_s;
-  d["jobs"] = outcome.jobs;
-  return d;
+  interrupt.rethrow();
+  using py::literals::operator""_a;
+  return py::dict("name"_a = o.experiment.name,
+                  "report"_a = o.experiment.report == ReportKind::kSweep ? "sweep" : "reproduce",
+                  "complete"_a = outcome.complete, "points"_a = outcome.points, "total_runs"_a = outcome.total_runs,
+                  "resumed_runs"_a = outcome.resumed_runs, "computed_runs"_a = outcome.computed_runs,
+                  "wall_s"_a = outcome.wall_s, "jobs"_a = outcome.jobs);
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+// Python dicts as the TOML tables of the files they stand for (stigmergy.sweep's and stigmergy.calibrate's).
 #include "toml_dict.hpp"
 
 #include <vector>
@@ -20,7 +21,7 @@ class Converter {
     toml::table t;
     for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(dict)) {
       if (!py::isinstance<py::str>(k))
-        throw py::type_error(fmt::format("{}: the key {}{} must be a str, as in an experiment file", who_,
+        throw py::type_error(fmt::format("{}: the key {}{} must be a str, as in a file", who_,
                                          py::repr(k).cast<std::string>(), key.empty() ? "" : " in " + key));
       const std::string name = k.cast<std::string>();
       put(t, key.empty() ? name : key + "." + name, name, v, depth + 1);
@@ -36,8 +37,8 @@ class Converter {
       const std::string name = key.empty() ? std::string("the dict") : key;
       for (PyObject* o : c.path_)
         if (o == container.ptr())
-          throw InputError(Problem{c.who_, name, "", "holds itself (a dict or list inside itself): an experiment's "
-                                                     "keys are a tree, as in a file"});
+          throw InputError(Problem{c.who_, name, "", "holds itself (a dict or list inside itself): the keys are "
+                                                     "a tree, as in a file"});
       c.path_.push_back(container.ptr());
     }
     ~Enter() { c_.path_.pop_back(); }

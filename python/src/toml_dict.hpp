@@ -1,6 +1,6 @@
-// A dict with an experiment file's keys (stigmergy.sweep's, and the calibration's to come) as the TOML table
-// the file would hold, so that one reader checks both with the same messages. It nests no deeper than a file
-// may (kMaxTomlDepth, src/io/toml_reader.hpp) and holds no cycle: a dict that holds itself, or one nested
+// A dict with an experiment file's keys (stigmergy.sweep's) or a calibration file's (stigmergy.calibrate's) as the
+// TOML table the file would hold, so that one reader checks both with the same messages. It nests no deeper than a
+// file may (kMaxTomlDepth, src/io/toml_reader.hpp) and holds no cycle: a dict that holds itself, or one nested
 // 100,000 deep, is a stigmergy.InputError (a ValueError) naming the key, not a segfault.
 #pragma once
 

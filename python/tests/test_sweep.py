@@ -177,7 +177,7 @@ def test_a_dict_that_holds_itself_is_a_value_error():
         "d = {}\nd['me'] = d\n"
         "try:\n    stigmergy.sweep(d)\nexcept ValueError as e:\n    print(e, file=__import__('sys').stderr)\n")
     assert status == 0, err
-    assert err == ("sweep: me: holds itself (a dict or list inside itself): an experiment's keys are a tree, "
+    assert err == ("sweep: me: holds itself (a dict or list inside itself): the keys are a tree, "
                    "as in a file\n")
     looped = {**MORRIS, "factor": list(MORRIS["factor"])}
     looped["factor"].append(looped["factor"])

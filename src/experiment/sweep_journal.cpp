@@ -14,6 +14,7 @@
 #include <tuple>
 #include <type_traits>
 #include <vector>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -43,11 +44,7 @@ T field(const nlohmann::json& j, const char* key) {
   if constexpr (std::is_integral_v<T>) {
     return json_whole<T>(v, key);
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {
-    if (!v.is_array()) throw std::runtime_error(fmt::format("{} is not an array", key));
-    std::vector<int> out;
-    out.reserve(v.size());
-    for (std::size_t k = 0; k < v.size(); ++k) out.push_back(json_whole<int>(v[k], fmt::format("{}[{}]", key, k)));
-    return out;
+    return json_wholes<int>(v, key);
   } else {
     return v.get<T>();
   }
@@ -103,15 +100,25 @@ JournalHeader parse_header(const nlohmann::json& j) {
   throw InputError(Problem{path, "", "", what});
 }
 
-// A line that JSON or a checksum refused, before parsing: an unchecked version-1 header says what it is.
-std::string header_version_hint(std::string_view line) {
+// A first line that its checksum refused, as JSON: an unchecked version-1 header says what it is.
+std::string header_version_hint(const nlohmann::json& j) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(line);
     if (j.is_object() && (j.contains("stigmergy_reproduce_journal") || j.contains(kJournalTag))) (void)parse_header(j);
   } catch (const std::exception& e) {
     return e.what();
   }
   return "";
+}
+
+// The text of the journal file at `path`.
+std::string journal_text(const std::string& path, const char* advice) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(path, fmt::format("is not a regular file; {}", advice));
+  std::ifstream f(path, std::ios::binary);
+  if (!f) fail(path, "cannot be read");
+  std::ostringstream buffer;
+  buffer << f.rdbuf();
+  return buffer.str();
 }
 
 std::string plural(std::int64_t n, const char* one, const char* many) {
@@ -158,14 +165,10 @@ std::optional<std::string> checked_object(std::string_view line, std::string& wh
 }
 
 std::string journal_header_line(const JournalHeader& h) {
-  nlohmann::ordered_json j;
-  j[kJournalTag] = kJournalVersion;
-  j["experiment"] = h.experiment;
-  j["fingerprint"] = h.fingerprint;
-  j["points"] = h.points;
-  j["replicates"] = h.replicates;
-  j["seed"] = h.seed;
-  j["max_minutes"] = h.max_minutes;
+  nlohmann::ordered_json j = {{kJournalTag, kJournalVersion}, {"experiment", h.experiment},
+                              {"fingerprint", h.fingerprint}, {"points", h.points},
+                              {"replicates", h.replicates},   {"seed", h.seed},
+                              {"max_minutes", h.max_minutes}};
   if (h.shards > 0) {
     j["shard"] = h.shard;
     j["shards"] = h.shards;
@@ -283,8 +286,10 @@ bool same_results(const SweepRun& a, const SweepRun& b) {
          a.counters.robot_contacts == b.counters.robot_contacts && a.steps == b.steps;
 }
 
-JournalContents parse_journal(std::string_view text, const std::string& path, const char* advice) {
-  JournalContents c;
+std::uint64_t parse_journal_lines(std::string_view text, const std::string& path, const char* advice,
+                                  const JournalLineParser& parse, bool& torn_tail, const UncheckedHeaderHint& hint) {
+  std::uint64_t valid_bytes = 0;
+  torn_tail = false;
   std::size_t start = 0;
   for (int line = 1; start < text.size(); ++line) {
     const std::size_t end = text.find('\n', start);
@@ -292,31 +297,55 @@ JournalContents parse_journal(std::string_view text, const std::string& path, co
     // so a torn one has no newline): it was never counted as done. A whole line that does not check or parse
     // is damage, not a kill.
     if (end == std::string_view::npos) {
-      c.torn_tail = true;
+      torn_tail = true;
       break;
     }
     const std::string_view body = text.substr(start, end - start);
     std::string why;
     const std::optional<std::string> object = checked_object(body, why);
     if (!object) {
-      const std::string hint = line == 1 ? header_version_hint(body) : "";
-      if (!hint.empty()) fail(path, fmt::format("line 1 is not a journal line ({}); {}", hint, advice));
+      std::string said;
+      if (line == 1 && hint) {
+        try {
+          said = hint(nlohmann::json::parse(body));
+        } catch (const std::exception& e) {  // not JSON either
+          said = e.what();
+        }
+      }
+      if (!said.empty()) fail(path, fmt::format("line 1 is not a journal line ({}); {}", said, advice));
       fail(path, fmt::format("line {} is damaged: {}; {}", line, why, advice));
     }
     try {
-      const nlohmann::json j = nlohmann::json::parse(*object);
-      if (line == 1) {
-        c.header = parse_header(j);
-      } else {
-        c.runs.push_back(parse_run(j));
-        c.run_lines.push_back(line);
-      }
-      c.valid_bytes = end + 1;
+      parse(line, nlohmann::json::parse(*object));
+      valid_bytes = end + 1;
+    } catch (const InputError&) {
+      throw;
     } catch (const std::exception& e) {
       fail(path, fmt::format("line {} is not a journal line ({}); {}", line, e.what(), advice));
     }
     start = end + 1;
   }
+  return valid_bytes;
+}
+
+std::uint64_t read_journal_lines(const std::string& path, const char* advice, const JournalLineParser& parse,
+                                 bool& torn_tail, const UncheckedHeaderHint& hint) {
+  return parse_journal_lines(journal_text(path, advice), path, advice, parse, torn_tail, hint);
+}
+
+JournalContents parse_journal(std::string_view text, const std::string& path, const char* advice) {
+  JournalContents c;
+  c.valid_bytes = parse_journal_lines(
+      text, path, advice,
+      [&](int line, const nlohmann::json& j) {
+        if (line == 1) {
+          c.header = parse_header(j);
+        } else {
+          c.runs.push_back(parse_run(j));
+          c.run_lines.push_back(line);
+        }
+      },
+      c.torn_tail, header_version_hint);
   if (!c.header) {
     c.runs.clear();
     c.run_lines.clear();
@@ -325,13 +354,7 @@ JournalContents parse_journal(std::string_view text, const std::string& path, co
 }
 
 JournalContents read_journal(const std::string& path, const char* advice) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, fmt::format("is not a regular file; {}", advice));
-  std::ifstream f(path, std::ios::binary);
-  if (!f) fail(path, "cannot be read");
-  std::ostringstream buffer;
-  buffer << f.rdbuf();
-  return parse_journal(buffer.str(), path, advice);
+  return parse_journal(journal_text(path, advice), path, advice);
 }
 
 std::optional<JournalHeader> read_journal_header(const std::string& path) {
@@ -419,6 +442,55 @@ void JournalWriter::append(const std::string& line) {
     fail(path_, broken_);
   }
   size_ += static_cast<off_t>(line.size());
+}
+
+JournalPump::JournalPump(JournalWriter& writer) : writer_(writer), thread_([this] { pump(); }) {}
+
+JournalPump::~JournalPump() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void JournalPump::push(std::function<std::string()> make_line) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back(std::move(make_line));
+  }
+  wake_.notify_one();
+}
+
+void JournalPump::close() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+}
+
+void JournalPump::pump() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return closing_ || !pending_.empty(); });
+    if (pending_.empty() && closing_) return;
+    const std::vector<std::function<std::string()>> lines = std::exchange(pending_, {});
+    lock.unlock();
+    if (!failed_.load()) {
+      try {
+        std::string text;
+        for (const auto& make_line : lines) text += make_line();
+        writer_.append(text);  // one write and one fsync for every line waiting
+        durable_.fetch_add(static_cast<int>(lines.size()));
+      } catch (...) {
+        error_ = std::current_exception();
+        failed_.store(true);  // stops the workers; nothing follows a failed append (JournalWriter)
+      }
+    }
+    lock.lock();
+  }
 }
 
 }  // namespace stigmergy

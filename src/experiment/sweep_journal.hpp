@@ -5,12 +5,19 @@
 // when it is read back (--resume, merge), so that a line changed afterwards never becomes a result.
 #pragma once
 
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "stigmergy/scenario.hpp"
 #include "stigmergy/world.hpp"
@@ -116,6 +123,21 @@ std::optional<JournalHeader> read_journal_header(const std::string& path);
 void check_journal_runs(JournalContents& c, const SweepPlan& plan, const Shard& shard, const std::string& path,
                         const char* advice);
 
+// The whole lines of a journal of any kind (a sweep's, a calibration's), in order, each checked (checked_object)
+// and given as JSON without its check member to `parse` with its line number (1: the header). A last line
+// without its newline is torn (torn_tail; a kill part way through its write) and skipped; a whole line whose
+// checksum fails, that is not JSON, or that `parse` refuses by throwing, is damage: an InputError naming the
+// file and line, then `advice` (an InputError from `parse` is passed on as it is). A first line without its
+// checksum is shown to `hint`, which may say what it is (a journal of an older version, from before
+// checksums). Returns the bytes up to the end of the last good line.
+using JournalLineParser = std::function<void(int line, const nlohmann::json& object)>;
+using UncheckedHeaderHint = std::function<std::string(const nlohmann::json& first_line)>;
+std::uint64_t read_journal_lines(const std::string& path, const char* advice, const JournalLineParser& parse,
+                                 bool& torn_tail, const UncheckedHeaderHint& hint = {});
+// The same from the file's text (`path` names it in messages).
+std::uint64_t parse_journal_lines(std::string_view text, const std::string& path, const char* advice,
+                                  const JournalLineParser& parse, bool& torn_tail, const UncheckedHeaderHint& hint = {});
+
 // Appends whole lines, each fsync'd before append returns (the newline last, so a torn line has none);
 // thread-safe.
 class JournalWriter {
@@ -136,6 +158,38 @@ class JournalWriter {
   off_t size_ = 0;        // the end of the last whole line
   std::string broken_;    // why an earlier append failed, or empty
   std::mutex mutex_;
+};
+
+// Group commit: workers hand their finished runs' lines to one journal thread, which writes and fsyncs all that
+// are waiting at once. A worker never waits for the disk, so an experiment of short runs spends its workers'
+// time simulating; a run counts as done (progress, resume) once its line is durable.
+class JournalPump {
+ public:
+  explicit JournalPump(JournalWriter& writer);
+  ~JournalPump();
+  JournalPump(const JournalPump&) = delete;
+  JournalPump& operator=(const JournalPump&) = delete;
+
+  // A line to append, made on the journal thread (not by the worker, which goes on simulating): whatever
+  // `make_line` reads must stay unchanged until close().
+  void push(std::function<std::string()> make_line);
+  // Writes what is left and stops the thread; rethrows the failure of a write, if any.
+  void close();
+  int durable_lines() const { return durable_.load(); }
+  const std::atomic<bool>& failed() const { return failed_; }
+
+ private:
+  void pump();
+
+  JournalWriter& writer_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<std::function<std::string()>> pending_;
+  bool closing_ = false;
+  std::atomic<int> durable_{0};
+  std::atomic<bool> failed_{false};
+  std::exception_ptr error_;
+  std::thread thread_;  // last: it starts once the rest is built
 };
 
 }  // namespace stigmergy

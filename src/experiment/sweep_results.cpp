@@ -10,12 +10,14 @@
 namespace stigmergy {
 
 bool is_result_file(const std::string& name) {
-  // sweep_results, sweep_figures, the reproduce report and figures, report.html, and run --out's files.
+  // sweep_results, sweep_figures, the reproduce report and figures, report.html, run --out's files, and a
+  // calibration's (calibration_files, calibration_figures).
   static const std::regex kResult(
       R"((design|runs|points|effects|response|claims|claims_map|main_effects|interaction|curves|summary|comparisons|)"
-      R"(sample_runs|minutes|pucks|robots|trajectory|puck_events)\.csv|(summary|run)\.json|claims\.md|report\.html|)"
-      R"(\.journal\.jsonl|(response-.+|interaction|morris|claims-map|curves|clusters|largest)\.(png|svg|gp|pdf)|)"
-      R"(snapshot-\d+\.(png|svg|pdf))");
+      R"(sample_runs|minutes|pucks|robots|trajectory|puck_events|particles|generations|posterior|posterior_summary|)"
+      R"(targets)\.csv|(summary|run)\.json|claims\.md|report\.html|calibrated(-network)?\.toml|\.journal\.jsonl|)"
+      R"((response-.+|interaction|morris|claims-map|curves|clusters|largest|targets|marginals|pairs|progress)\.)"
+      R"((png|svg|gp|pdf)|snapshot-\d+\.(png|svg|pdf))");
   return std::regex_match(name, kResult);
 }
 
@@ -29,6 +31,17 @@ std::vector<std::string> result_files(const std::string& dir) {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+void draw_with_journal(const std::string& dir, const std::string& journal,
+                       const std::function<void(const std::string&)>& on_files) {
+  namespace fs = std::filesystem;
+  const fs::path link = fs::path(dir) / kSweepJournal;
+  std::error_code ec;
+  fs::create_hard_link(journal, link, ec);
+  if (ec) fs::copy_file(journal, link, ec);
+  on_files(dir);
+  fs::remove(link, ec);
 }
 
 void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepRuns& runs, const std::string& out_dir,
@@ -65,12 +78,7 @@ void write_result_files(const Experiment& e, const SweepPlan& plan, const SweepR
     write(kSweepJournal, *journal.text);  // moved into place with the files
     if (on_files) on_files(staged.dir());
   } else if (on_files) {
-    // The journal linked in, so that what on_files draws can read every run.
-    std::error_code ec;
-    fs::create_hard_link(journal.path, link, ec);
-    if (ec) fs::copy_file(journal.path, link, ec);
-    on_files(staged.dir());
-    fs::remove(link, ec);
+    draw_with_journal(staged.dir(), journal.path, on_files);
   }
   staged.commit();
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,16 @@ T json_whole(const nlohmann::json& v, const std::string& key) {
   }
   throw std::runtime_error(fmt::format("{} = {}: not a whole number in [{}, {}]", key, v.dump(),
                                        std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
+}
+
+// `v` as an array of T, each element as json_whole reads it ("key[k]" in its message).
+template <typename T>
+std::vector<T> json_wholes(const nlohmann::json& v, const std::string& key) {
+  if (!v.is_array()) throw std::runtime_error(fmt::format("{} is not an array", key));
+  std::vector<T> out;
+  out.reserve(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) out.push_back(json_whole<T>(v[k], fmt::format("{}[{}]", key, k)));
+  return out;
 }
 
 }  // namespace stigmergy
