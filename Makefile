@@ -55,7 +55,7 @@ bench: build
 SANITIZE_SKIP := FullDisk.ReproduceKeeps|PaperTomlGivesReproducesFiles|AnArrayOfShardsAndItsMerge|SameCommandTwice|EveryFileExistsWithItsHeader|ARunOfASweepIsExactlyStigmergyRun|AFactorTheModelNeverReads
 # The sanitizer builds leave out the test files none of whose tests they run (CMakeLists.txt lists them).
 sanitize:
-	@$(MAKE) test PRESET=sanitize TARGETS="stigmergy_tests fuzz_replay_scenario fuzz_replay_network fuzz_replay_experiment fuzz_replay_calibration" \
+	@$(MAKE) test PRESET=sanitize TARGETS="stigmergy_tests fuzz_replay_scenario fuzz_replay_network fuzz_replay_experiment fuzz_replay_calibration fuzz_replay_journal" \
 	  CTEST_ARGS="-E 'Behaviour|ReportBrowser|SwarmCli|TwoThousand|$(TSAN_TESTS)|$(SANITIZE_SKIP)'"
 
 # ThreadSanitizer on the tests where several threads share a sweep: the in-process runner, and the binary with
