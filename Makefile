@@ -51,8 +51,10 @@ bench: build
 # 320 s of the suite's 640); the sanitize preset leaves out the window, whose model is still tested.
 # SANITIZE_SKIP: end-to-end runs of the binary that `make test` also runs and whose code the sanitizer suite
 # still meets in other tests (reproduce, shards and their merge, a run of a sweep, the full disk's journal,
-# a second identical command): 197 s of the sanitizer suite's 744 s of test time (CI log of 721be34).
-SANITIZE_SKIP := FullDisk.ReproduceKeeps|PaperTomlGivesReproducesFiles|AnArrayOfShardsAndItsMerge|SameCommandTwice|EveryFileExistsWithItsHeader|ARunOfASweepIsExactlyStigmergyRun|AFactorTheModelNeverReads
+# a second identical command): 197 s of the sanitizer suite's 744 s of test time (CI log of 721be34). And
+# calibrate's two calibrations of one file (--jobs 1 and 2, with figures): past ctest's 600 s under ASan at -O0
+# (2026-12-22); the other CalibrateCli and calibration tests still run there.
+SANITIZE_SKIP := CalibrateCli.WritesItsFilesAndFiguresTheSameForOneAndTwoWorkers|FullDisk.ReproduceKeeps|PaperTomlGivesReproducesFiles|AnArrayOfShardsAndItsMerge|SameCommandTwice|EveryFileExistsWithItsHeader|ARunOfASweepIsExactlyStigmergyRun|AFactorTheModelNeverReads
 # The sanitizer builds leave out the test files none of whose tests they run (CMakeLists.txt lists them).
 sanitize:
 	@$(MAKE) test PRESET=sanitize TARGETS="stigmergy_tests fuzz_replay_scenario fuzz_replay_network fuzz_replay_experiment fuzz_replay_calibration fuzz_replay_journal" \
